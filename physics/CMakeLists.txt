@@ -1,0 +1,2 @@
+file(GLOB HIGHWAYS_PHYSICS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+highways_library(highways_physics SOURCES ${HIGHWAYS_PHYSICS_SOURCES} DEPS highways_core box2d::box2d)

@@ -1,0 +1,6 @@
+file(GLOB HIGHWAYS_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(HIGHWAYS_RENDER_SOURCES)
+  highways_library(highways_render SOURCES ${HIGHWAYS_RENDER_SOURCES} DEPS highways_core PkgConfig::OSMESA PkgConfig::STB Threads::Threads)
+else()
+  add_library(highways_render INTERFACE)
+endif()

@@ -1,0 +1,70 @@
+#include "src/app/run_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "src/app/progress.hpp"
+#include "src/app/run_json.hpp"
+#include "src/app/setup.hpp"
+#include "src/core/input_error.hpp"
+
+namespace hw {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  RunOptions opt;
+  std::string json;
+  bool strict = false;
+  bool quiet = false;
+};
+
+int do_run(const RunArgs& a) {
+  Scenario sc = load_with_options(a.scenario, a.opt);
+  const std::string json_path = a.json.empty() ? sc.json_out : a.json;
+  if (!json_path.empty()) check_writable(json_path, "--json");
+  auto sim = make_simulator(sc);
+  sim->set_strict(a.strict);
+  Progress progress("run " + sc.planner.name, sc.duration, "s simulated", !a.quiet);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    sim->run_until(sc.duration, [&](const Simulator& s) { progress.update(s.world().time); });
+  } catch (const SafetyAbort& e) {
+    progress.finish();
+    std::cerr << "highways: strict: " << e.what() << "\n";
+    return 3;
+  }
+  progress.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const nlohmann::json j = run_json(*sim, wall);
+  const RunSummary s = sim->summary();
+  std::printf("%s: %d vehicles on %dx%d %s, planner %s, dynamics %s, %.0f s simulated in %.2f s wall (%.0fx real time)\n",
+              sc.file.c_str(), sc.vehicle_count, sc.grid_size, sc.grid_size, sc.wrap ? "torus" : "bounded grid",
+              sc.planner.name.c_str(), sc.dynamics.c_str(), s.sim_time_s, wall, wall > 0 ? s.sim_time_s / wall : 0.0);
+  std::printf("  average speed %.3f cells/s, %ld missions (%.3f per s), safety violations %ld\n", s.avg_speed,
+              s.missions_completed, s.throughput, s.safety.total());
+  if (!json_path.empty()) write_file_atomic(json_path, j.dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario and report speed, missions and safety");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  cmd->add_option("--planner", args->opt.planner, "Planner (astar, myopic, rba, fha, aha, ...)");
+  cmd->add_option("--dynamics", args->opt.dynamics, "Dynamics backend (ideal, box2d)");
+  cmd->add_option("--vehicles", args->opt.vehicles, "Number of vehicles (random starts)");
+  cmd->add_option("--duration", args->opt.duration, "Simulated time, s");
+  cmd->add_option("--seed", args->opt.seed, "Random seed");
+  cmd->add_option("--set", args->opt.sets, "Override any scenario key: --set dotted.key=value (repeatable)");
+  cmd->add_option("--json", args->json, "Write the run JSON to FILE");
+  cmd->add_flag("--strict", args->strict, "Abort at the first safety violation (exit 3)");
+  cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->callback([args, &exit_code] { exit_code = do_run(*args); });
+}
+
+}  // namespace hw

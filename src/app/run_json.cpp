@@ -1,0 +1,69 @@
+#include "src/app/run_json.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "src/core/input_error.hpp"
+
+namespace hw {
+
+nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
+  const Scenario& sc = sim.scenario();
+  const RunSummary s = sim.summary();
+  nlohmann::json j;
+  j["scenario"] = sc.file;
+  j["planner"] = sc.planner.name;
+  j["dynamics"] = sc.dynamics;
+  j["grid"] = {{"size", sc.grid_size}, {"wrap", sc.wrap}};
+  j["vehicles"] = sc.vehicle_count;
+  j["density"] = static_cast<double>(sc.vehicle_count) / (static_cast<double>(sc.grid_size) * sc.grid_size);
+  j["seed"] = sc.seed;
+  j["sim_time_s"] = s.sim_time_s;
+  j["wall_time_s"] = wall_time_s;
+  j["realtime_factor"] = wall_time_s > 0 ? s.sim_time_s / wall_time_s : 0.0;
+  j["avg_speed"] = s.avg_speed;
+  j["missions_completed"] = s.missions_completed;
+  j["throughput"] = s.throughput;
+  j["plans"] = s.plans;
+  j["failed_plans"] = s.failed_plans;
+  j["plan_time_mean_us"] = s.plan_time_mean_us;
+  j["plan_time_max_us"] = s.plan_time_max_us;
+  j["safety"] = {{"reservation_overlaps", s.safety.reservation_overlaps},
+                 {"footprint_outside", s.safety.footprint_outside},
+                 {"cannot_stop", s.safety.cannot_stop},
+                 {"vehicle_contacts", s.safety.vehicle_contacts}};
+  return j;
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + ec.message());
+  }
+}
+
+void check_writable(const std::string& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(flag, 0, 0, "'" + path + "' is a directory, expected a file");
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec)) throw InputError(flag, 0, 0, "directory '" + parent.string() + "' does not exist");
+  const std::string probe = path + ".probe";
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f) throw InputError(flag, 0, 0, "cannot write '" + path + "'");
+  std::fclose(f);
+  std::remove(probe.c_str());
+}
+
+}  // namespace hw

@@ -1,0 +1,35 @@
+#include "src/app/setup.hpp"
+
+#include "physics/dynamics_factory.hpp"
+#include "planning/planner_factory.hpp"
+
+namespace hw {
+
+std::vector<Override> overrides_of(const RunOptions& o) {
+  std::vector<Override> out;
+  if (!o.planner.empty()) out.push_back({"planner.name", o.planner});
+  if (!o.dynamics.empty()) out.push_back({"dynamics", o.dynamics});
+  if (o.vehicles >= 0) out.push_back({"vehicles.count", std::to_string(o.vehicles)});
+  if (o.duration >= 0) out.push_back({"duration", std::to_string(o.duration)});
+  if (o.seed >= 0) out.push_back({"seed", std::to_string(o.seed)});
+  for (const auto& s : o.sets) out.push_back(parse_override(s));
+  return out;
+}
+
+Scenario load_with_options(const std::string& path, const RunOptions& o) {
+  return load_scenario(path, overrides_of(o));
+}
+
+std::unique_ptr<Simulator> make_simulator(const Scenario& sc) {
+  PlannerOptions opt;
+  auto planner = make_planner(sc, opt);
+  DynamicsDef def;
+  def.grid = sc.make_grid();
+  def.limits = sc.limits;
+  def.footprint = sc.footprint;
+  def.dt = sc.dt;
+  auto dyn = make_dynamics(sc.dynamics, def, sc.physics, sc.file, sc.dynamics_line, sc.dynamics_col);
+  return std::make_unique<Simulator>(sc, std::move(planner), opt, std::move(dyn));
+}
+
+}  // namespace hw

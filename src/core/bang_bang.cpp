@@ -1,0 +1,101 @@
+#include "src/core/bang_bang.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hw {
+namespace {
+
+constexpr double kEps = 1e-12;
+
+/// The phase of the optimal law: constant acceleration u for at most `duration` seconds.
+struct Segment {
+  double u;
+  double duration;
+};
+
+/// Current bang-bang segment for a normalised state (target ahead: e >= 0).
+Segment segment_forward(double e, double v, Axis1D a) {
+  if (v < -kEps) return {a.u_max, -v / a.u_max};  // moving away: brake to rest first
+  v = std::max(v, 0.0);
+  const double b = v * v / (2.0 * a.u_max);
+  if (b >= e - 1e-12) {
+    // On (or beyond) the switching curve: full braking.
+    if (v <= kEps) return {0.0, 0.0};
+    return {-a.u_max, v / a.u_max};
+  }
+  if (v > a.v_max + kEps) return {-a.u_max, (v - a.v_max) / a.u_max};
+  if (v < a.v_max - kEps) {
+    // Accelerate until the speed limit or the switching curve, whichever comes first.
+    const double t_curve = (-v + std::sqrt(v * v + a.u_max * (e - b))) / a.u_max;
+    const double t_limit = (a.v_max - v) / a.u_max;
+    return {a.u_max, std::min(t_curve, t_limit)};
+  }
+  return {0.0, (e - b) / std::max(v, kEps)};  // coast at v_max until the switching curve
+}
+
+Segment segment(Phase1D s, Axis1D a) {
+  if (s.e >= 0.0) return segment_forward(s.e, s.v, a);
+  Segment g = segment_forward(-s.e, -s.v, a);
+  return {-g.u, g.duration};
+}
+
+}  // namespace
+
+double bang_bang_command(Phase1D s, Axis1D a) { return segment(s, a).u; }
+
+double bang_bang_advance(Phase1D& s, Axis1D a, double dt) {
+  double moved = 0.0;
+  double left = dt;
+  for (int iter = 0; iter < 8 && left > 0.0; ++iter) {
+    const Segment g = segment(s, a);
+    if (g.duration <= 0.0 && g.u == 0.0) {
+      // At rest on the target.
+      moved += s.e;
+      s = {0.0, 0.0};
+      return moved;
+    }
+    const double t = std::min(std::max(g.duration, 0.0), left);
+    const bool braking_to_rest = g.u != 0.0 && (g.u > 0.0) != (s.v > 0.0) && std::abs(s.v) > kEps &&
+                                 std::abs(g.duration - std::abs(s.v) / a.u_max) < 1e-9;
+    const double dx = s.v * t + 0.5 * g.u * t * t;
+    s.v += g.u * t;
+    s.e -= dx;
+    moved += dx;
+    left -= t;
+    if (braking_to_rest && t >= g.duration) {
+      s.v = 0.0;
+      if (std::abs(s.e) < 1e-9) {  // reached the target exactly: remove rounding drift
+        moved += s.e;
+        s.e = 0.0;
+        return moved;
+      }
+    }
+    if (g.duration <= 0.0) break;
+  }
+  return moved;
+}
+
+double rest_to_rest_time(double distance, Axis1D a) {
+  distance = std::abs(distance);
+  if (distance <= 0.0) return 0.0;
+  const double d_cruise = a.v_max * a.v_max / a.u_max;  // distance to reach v_max and stop again
+  if (distance >= d_cruise) return distance / a.v_max + a.v_max / a.u_max;
+  return 2.0 * std::sqrt(distance / a.u_max);
+}
+
+double time_to_target(Phase1D s, Axis1D a) {
+  double total = 0.0;
+  for (int iter = 0; iter < 8; ++iter) {
+    const Segment g = segment(s, a);
+    if (g.duration <= 0.0) break;
+    const double dx = s.v * g.duration + 0.5 * g.u * g.duration * g.duration;
+    s.v += g.u * g.duration;
+    s.e -= dx;
+    total += g.duration;
+    if (std::abs(s.v) < 1e-12 && std::abs(s.e) < 1e-9) break;
+  }
+  return total;
+}
+
+}  // namespace hw

@@ -1,0 +1,38 @@
+#pragma once
+/// \file Interface of the dynamics backends (ideal analytic integrator, Box2D rigid bodies).
+#include <span>
+#include <string_view>
+
+#include "src/core/grid.hpp"
+#include "src/core/limits.hpp"
+#include "src/core/vehicle_state.hpp"
+
+namespace hw {
+
+/// Advances every vehicle's continuous state by one physics step toward its motion goal.
+class Dynamics {
+ public:
+  virtual ~Dynamics() = default;
+  /// Backend name ("ideal", "box2d").
+  virtual std::string_view name() const = 0;
+  /// Creates the vehicles at their initial states (called once before the first step).
+  virtual void reset(std::span<const VehicleState> initial) = 0;
+  /// Advances by dt seconds: reads goals, writes the new states (poses read back from the backend).
+  virtual void step(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states) = 0;
+  /// Cumulative count of vehicle-vehicle contacts that began (0 for backends without contacts).
+  virtual long vehicle_contacts() const { return 0; }
+  /// Position tolerance for "arrived at the target", cells.
+  virtual double arrive_tol() const { return 1e-9; }
+  /// Speed tolerance for "at rest", cells/s (and rad/s for rotation).
+  virtual double rest_tol() const { return 1e-9; }
+};
+
+/// Everything a backend needs to know about the world it simulates.
+struct DynamicsDef {
+  Grid grid;                   ///< the grid (wrap, size, obstacles)
+  Limits limits;               ///< dynamic limits
+  Footprint footprint;         ///< vehicle rectangle
+  double dt = 0.01;            ///< physics step, s
+};
+
+}  // namespace hw

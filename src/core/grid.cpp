@@ -1,0 +1,88 @@
+#include "src/core/grid.hpp"
+
+#include <cstdlib>
+#include <utility>
+
+namespace hw {
+
+Grid::Grid(int size, bool wrap, std::vector<std::uint8_t> blocked)
+    : size_(size), wrap_(wrap), blocked_(std::move(blocked)) {}
+
+bool Grid::neighbor(Cell c, Dir d, Cell& out) const {
+  const Cell s = dir_step(d);
+  Cell n{c.i + s.i, c.j + s.j};
+  if (wrap_) {
+    n = offset(c, s.i, s.j);
+  } else if (!inside(n)) {
+    return false;
+  }
+  if (blocked(n)) return false;
+  out = n;
+  return true;
+}
+
+Cell Grid::offset(Cell c, int di, int dj) const {
+  Cell n{c.i + di, c.j + dj};
+  if (wrap_) {
+    n.i = ((n.i % size_) + size_) % size_;
+    n.j = ((n.j % size_) + size_) % size_;
+  }
+  return n;
+}
+
+double Grid::delta(double a, double b) const {
+  double d = b - a;
+  if (wrap_) {
+    const double l = size_;
+    d = std::fmod(d, l);
+    if (d > 0.5 * l) d -= l;
+    if (d < -0.5 * l) d += l;
+  }
+  return d;
+}
+
+int Grid::idelta(int a, int b) const {
+  int d = b - a;
+  if (wrap_) {
+    d %= size_;
+    if (2 * d > size_) d -= size_;
+    if (2 * d < -size_) d += size_;
+  }
+  return d;
+}
+
+double Grid::ahead(double pos, double target, int sign) const {
+  double d = sign * (target - pos);
+  if (wrap_) {
+    const double l = size_;
+    d = std::fmod(d + 0.5, l);
+    if (d < 0) d += l;
+    d -= 0.5;
+  }
+  return d;
+}
+
+double Grid::wrap_coord(double x) const {
+  if (!wrap_) return x;
+  const double l = size_;
+  double r = std::fmod(x, l);
+  if (r < 0) r += l;
+  if (r >= l) r -= l;
+  return r;
+}
+
+Cell Grid::cell_at(double x, double y) const {
+  int i = static_cast<int>(std::floor(wrap_coord(x)));
+  int j = static_cast<int>(std::floor(wrap_coord(y)));
+  if (wrap_) {
+    i = ((i % size_) + size_) % size_;
+    j = ((j % size_) + size_) % size_;
+  }
+  return {i, j};
+}
+
+int Grid::manhattan(Cell a, Cell b) const {
+  return std::abs(idelta(a.i, b.i)) + std::abs(idelta(a.j, b.j));
+}
+
+}  // namespace hw

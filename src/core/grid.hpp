@@ -1,0 +1,89 @@
+#pragma once
+/// \file Square grid of unit cells, wrap-around (torus) or bounded, with wrap-aware geometry.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace hw {
+
+/// Integer cell coordinates (i = column along x, j = row along y), in cells.
+struct Cell {
+  int i = 0;  ///< column index, cells
+  int j = 0;  ///< row index, cells
+  /// Equality of both coordinates.
+  friend bool operator==(const Cell&, const Cell&) = default;
+};
+
+/// Cardinal direction of travel on the grid.
+enum class Dir : std::uint8_t { N, S, E, W };
+
+/// Unit step (di, dj) of a direction: N = +y, S = -y, E = +x, W = -x.
+constexpr Cell dir_step(Dir d) {
+  switch (d) {
+    case Dir::N: return {0, 1};
+    case Dir::S: return {0, -1};
+    case Dir::E: return {1, 0};
+    case Dir::W: return {-1, 0};
+  }
+  return {0, 0};
+}
+
+/// The opposite direction.
+constexpr Dir opposite(Dir d) {
+  switch (d) {
+    case Dir::N: return Dir::S;
+    case Dir::S: return Dir::N;
+    case Dir::E: return Dir::W;
+    case Dir::W: return Dir::E;
+  }
+  return d;
+}
+
+/// True for E and W (travel along x).
+constexpr bool is_horizontal(Dir d) { return d == Dir::E || d == Dir::W; }
+
+/// Immutable L x L grid; cell (i, j) has centre (i + 1/2, j + 1/2).
+class Grid {
+ public:
+  /// A grid of side `size` cells; `wrap` makes it a torus; `blocked` (size*size, row-major j*size+i) marks obstacles.
+  explicit Grid(int size = 1, bool wrap = true, std::vector<std::uint8_t> blocked = {});
+
+  /// Side length L, cells.
+  int size() const { return size_; }
+  /// Number of cells M = L^2.
+  int cells() const { return size_ * size_; }
+  /// True on a torus.
+  bool wrap() const { return wrap_; }
+  /// Dense index of a cell, j * L + i (cell must be inside).
+  int index(Cell c) const { return c.j * size_ + c.i; }
+  /// Cell of a dense index.
+  Cell cell(int index) const { return {index % size_, index / size_}; }
+  /// True if the cell is on the grid (before wrapping).
+  bool inside(Cell c) const { return c.i >= 0 && c.j >= 0 && c.i < size_ && c.j < size_; }
+  /// True if the cell is an obstacle.
+  bool blocked(Cell c) const { return !blocked_.empty() && blocked_[index(c)] != 0; }
+  /// Neighbour one step in direction d; false if it falls off a bounded grid or is blocked.
+  bool neighbor(Cell c, Dir d, Cell& out) const;
+  /// Cell reached by adding (di, dj), wrapped on a torus (unchecked on bounded grids).
+  Cell offset(Cell c, int di, int dj) const;
+  /// Shortest signed difference b - a along one axis, cells (wrap-aware).
+  double delta(double a, double b) const;
+  /// Shortest signed integer difference b - a along one axis, cells (wrap-aware).
+  int idelta(int a, int b) const;
+  /// Distance still to go from `pos` to `target` travelling in direction `sign` (+1 or -1) along one axis, cells;
+  /// on a torus taken in [-0.5, L - 0.5) so a small overshoot reads negative and a long leg stays long.
+  double ahead(double pos, double target, int sign) const;
+  /// Wrap a coordinate into [0, L), cells.
+  double wrap_coord(double x) const;
+  /// Cell containing a continuous point (wrapped), cells.
+  Cell cell_at(double x, double y) const;
+  /// Wrap-aware Manhattan distance, cells.
+  int manhattan(Cell a, Cell b) const;
+
+ private:
+  int size_;
+  bool wrap_;
+  std::vector<std::uint8_t> blocked_;
+};
+
+}  // namespace hw

@@ -1,0 +1,49 @@
+#pragma once
+/// \file Interface of the grid planners: plan(request, hub view) -> discrete trajectory.
+#include <string_view>
+
+#include "src/core/hub.hpp"
+#include "src/core/limits.hpp"
+#include "src/core/trajectory.hpp"
+#include "src/core/vehicle_state.hpp"
+
+namespace hw {
+
+/// What a vehicle asks its planner for.
+struct PlanRequest {
+  int vehicle = -1;            ///< the planning vehicle
+  DiscreteState start;         ///< its discrete state now (at rest)
+  Cell goal;                   ///< final destination f (target cell)
+  double now = 0.0;            ///< simulation time, s: t_0 of the trajectory
+  VehicleState state;          ///< its continuous state at planning time
+  Limits limits;               ///< dynamic limits (for the timing model)
+  double cost_scale = 1.0;     ///< iterative planning: factor on conflict costs in this round, 0..1
+};
+
+/// A planner's answer.
+struct PlanResult {
+  Trajectory trajectory;  ///< the plan (valid when found)
+  bool found = false;     ///< false when no path was found within the search bound
+  long expanded = 0;      ///< nodes expanded by the search
+};
+
+/// Options every planner shares, applied by the simulator around plan() calls.
+struct PlannerOptions {
+  double replan_after = 3.0;       ///< t-hat: re-plan after this long without moving, s
+  bool congestion = false;         ///< congestion avoidance on/off
+  double congestion_tau = 5.0;     ///< tau: time constant of the congestion level, s
+  double congestion_c_max = 2.0;   ///< c_max: congestion level of a cell with a stopped vehicle, s
+  int iterative_rounds = 1;        ///< planning rounds for vehicles planning in the same hub round (1 = off)
+};
+
+/// A grid planner. The hub is read-only: planners never reserve.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// Planner name as used in scenarios.
+  virtual std::string_view name() const = 0;
+  /// Plans a trajectory from request.start to request.goal using what the hub knows.
+  virtual PlanResult plan(const PlanRequest& request, const Hub& hub) = 0;
+};
+
+}  // namespace hw

@@ -1,0 +1,73 @@
+#pragma once
+/// \file The constant model of a run: grid, fleet, limits, timing, planner choice, read from YAML.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "src/core/discrete.hpp"
+#include "src/core/grid.hpp"
+#include "src/core/limits.hpp"
+#include "src/core/param_set.hpp"
+
+namespace hw {
+
+/// One explicitly placed vehicle.
+struct VehicleDef {
+  Cell start;                 ///< start cell
+  Orient heading = Orient::H; ///< start orientation class
+  std::vector<Cell> targets;  ///< targets visited in order (empty: random targets forever)
+};
+
+/// Which planner to use and its parameters.
+struct PlannerDef {
+  std::string name = "astar";                ///< planner name
+  int line = 0;                              ///< where the name was given (1-based), 0 if defaulted
+  int col = 0;                               ///< column of the name
+  ParamSet common;                           ///< parameters at planner level (apply to every planner)
+  std::map<std::string, ParamSet> blocks;    ///< per-planner blocks: planner name -> parameters
+  /// Parameters in effect for planner `which`: common ones overridden by its block.
+  ParamSet effective(const std::string& which) const;
+};
+
+/// The whole scenario (constant during a run).
+struct Scenario {
+  std::string file = "<inline>";     ///< where it was read from
+  int grid_size = 20;                ///< L, cells
+  bool wrap = true;                  ///< torus when true
+  int vehicle_count = 0;             ///< number of vehicles
+  std::vector<VehicleDef> vehicles;  ///< explicit vehicles (empty: random starts)
+  Footprint footprint;               ///< vehicle rectangle, cells
+  Limits limits;                     ///< dynamic limits
+  double hub_period = 0.1;           ///< h: time between hub rounds, s
+  double dt = 0.01;                  ///< physics step, s
+  std::string dynamics = "ideal";    ///< dynamics backend name
+  int dynamics_line = 0;             ///< where `dynamics` was given (1-based, 0 = default)
+  int dynamics_col = 0;              ///< column of `dynamics`
+  ParamSet physics;                  ///< extra backend parameters (physics: block minus dt)
+  PlannerDef planner;                ///< planner choice
+  std::uint64_t seed = 1;            ///< random seed
+  double duration = 200.0;           ///< simulated time, s
+  std::string json_out;              ///< outputs.json: where to write the run JSON ("" = none)
+
+  /// Builds the grid this scenario describes.
+  Grid make_grid() const;
+};
+
+/// A command-line override "dotted.key=value".
+struct Override {
+  std::string key;    ///< dotted key
+  std::string value;  ///< YAML text of the value
+};
+
+/// Parses "key=value" into an Override; throws InputError (file "--set") when malformed.
+Override parse_override(const std::string& text);
+
+/// Loads and validates a scenario file with overrides applied; throws InputError on any problem.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+/// Validates a scenario given as YAML text (`name` is used in messages); throws InputError.
+Scenario parse_scenario(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides = {});
+
+}  // namespace hw

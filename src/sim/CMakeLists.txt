@@ -1,0 +1,2 @@
+file(GLOB HIGHWAYS_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+highways_library(highways_sim SOURCES ${HIGHWAYS_SIM_SOURCES} DEPS highways_core)

@@ -1,0 +1,41 @@
+#pragma once
+/// \file Independent check of the reservation invariants every physics step:
+/// I1 reserved sets disjoint, I2 footprint inside own reserved cells, I3 can stop inside them.
+#include <string>
+#include <vector>
+
+#include "src/core/hub.hpp"
+#include "src/core/limits.hpp"
+#include "src/core/vehicle_state.hpp"
+
+namespace hw {
+
+/// Violation counts (vehicle-steps, except overlaps: cell-steps).
+struct SafetyCounts {
+  long reservation_overlaps = 0;  ///< I1: cells held by two vehicles at once, summed over steps
+  long footprint_outside = 0;     ///< I2: vehicle-steps with part of the footprint outside own cells
+  long cannot_stop = 0;           ///< I3: vehicle-steps whose full-braking stop pose leaves own cells
+  long vehicle_contacts = 0;      ///< contacts between rigid bodies (Box2D backend)
+  /// Sum of all invariant violations and contacts.
+  long total() const { return reservation_overlaps + footprint_outside + cannot_stop + vehicle_contacts; }
+};
+
+/// Checks I1-I3 from the hub's reservation lists and the vehicles' poses (not from the hub's owner map).
+class SafetyMonitor {
+ public:
+  /// A monitor for `vehicles` vehicles on `grid`.
+  SafetyMonitor(const Grid& grid, const Footprint& fp, const Limits& lim, int vehicles);
+  /// Checks the invariants now; adds to `counts`; returns a description of the first violation ("" if none).
+  std::string check(const Hub& hub, const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
+
+ private:
+  const Grid* grid_;
+  Footprint fp_;
+  Limits lim_;
+  std::vector<int> seen_;  // per cell: last vehicle+1 seen this step
+  std::vector<long> seen_step_;
+  long step_ = 0;
+  std::vector<int> cells_;
+};
+
+}  // namespace hw

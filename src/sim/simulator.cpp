@@ -1,0 +1,328 @@
+#include "src/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "src/core/footprint.hpp"
+
+namespace hw {
+namespace {
+
+double centre(int i) { return i + 0.5; }
+
+}  // namespace
+
+Simulator::Simulator(const Scenario& scenario, std::unique_ptr<Planner> planner, PlannerOptions options,
+                     std::unique_ptr<Dynamics> dynamics)
+    : sc_(scenario),
+      grid_(scenario.make_grid()),
+      hub_(grid_, scenario.vehicle_count),
+      planner_(std::move(planner)),
+      opt_(options),
+      dyn_(std::move(dynamics)),
+      monitor_(grid_, scenario.footprint, scenario.limits, scenario.vehicle_count) {
+  round_steps_ = std::max(1L, std::lround(sc_.hub_period / sc_.dt));
+  w_.rng = Rng(sc_.seed);
+  const int n = sc_.vehicle_count;
+  w_.states.resize(n);
+  w_.vehicles.resize(n);
+  goals_.resize(n);
+  occupant_cells_.assign(n, -1);
+  if (!sc_.vehicles.empty()) {
+    for (int v = 0; v < n; ++v) {
+      const VehicleDef& d = sc_.vehicles[v];
+      w_.states[v] = {centre(d.start.i), centre(d.start.j), orient_angle(d.heading), 0.0, 0.0};
+    }
+  } else {
+    // Distinct random start cells (partial Fisher-Yates over free cells), random orientation.
+    std::vector<int> free;
+    for (int c = 0; c < grid_.cells(); ++c)
+      if (!grid_.blocked(grid_.cell(c))) free.push_back(c);
+    for (int v = 0; v < n; ++v) {
+      const std::size_t k = v + w_.rng.below(free.size() - v);
+      std::swap(free[v], free[k]);
+      const Cell c = grid_.cell(free[v]);
+      const Orient r = w_.rng.below(2) ? Orient::V : Orient::H;
+      w_.states[v] = {centre(c.i), centre(c.j), orient_angle(r), 0.0, 0.0};
+    }
+  }
+  for (int v = 0; v < n; ++v) {
+    const VehicleState& s = w_.states[v];
+    const int c = grid_.index(grid_.cell_at(s.x, s.y));
+    hub_.request(v, std::span<const int>(&c, 1));
+    draw_target(v);
+  }
+  dyn_->reset(w_.states);
+}
+
+void Simulator::draw_target(int v) {
+  VehicleRuntime& r = w_.vehicles[v];
+  const VehicleState& s = w_.states[v];
+  const Cell here = grid_.cell_at(s.x, s.y);
+  if (!sc_.vehicles.empty() && !sc_.vehicles[v].targets.empty()) {
+    const auto& list = sc_.vehicles[v].targets;
+    r.has_target = r.next_target < list.size();
+    if (r.has_target) r.target = list[r.next_target++];
+    return;
+  }
+  // Uniform over free cells other than the current one.
+  for (;;) {
+    const Cell c = grid_.cell(static_cast<int>(w_.rng.below(grid_.cells())));
+    if (c == here || grid_.blocked(c)) continue;
+    r.target = c;
+    r.has_target = true;
+    return;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Hub round: planners, then reservations, each in the hub's fixed order.
+
+void Simulator::hub_round() {
+  hub_.set_now(w_.time);
+  for (int v = 0; v < sc_.vehicle_count; ++v) {
+    const VehicleState& s = w_.states[v];
+    occupant_cells_[v] = grid_.index(grid_.cell_at(s.x, s.y));
+  }
+  hub_.set_occupants(occupant_cells_);
+  for (int v = 0; v < sc_.vehicle_count; ++v)
+    if (wants_plan(v)) plan_vehicle(v);
+  for (int v = 0; v < sc_.vehicle_count; ++v) reserve_vehicle(v);
+}
+
+bool Simulator::wants_plan(int v) const {
+  const VehicleRuntime& r = w_.vehicles[v];
+  if (!r.has_target || w_.time < r.next_plan_at) return false;
+  if (r.mode == Mode::Idle) return true;
+  // Stalled: in a leg, at rest, not moved for t-hat.
+  return r.mode == Mode::Moving && w_.states[v].v == 0.0 && w_.time - r.still_since >= opt_.replan_after - 1e-9;
+}
+
+void Simulator::plan_vehicle(int v) {
+  VehicleRuntime& r = w_.vehicles[v];
+  const VehicleState& s = w_.states[v];
+  PlanRequest req;
+  req.vehicle = v;
+  req.start = {grid_.cell_at(s.x, s.y), orient_of(s.theta)};
+  req.goal = r.target;
+  req.now = w_.time;
+  req.state = s;
+  req.limits = sc_.limits;
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult res = planner_->plan(req, hub_);
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  plan_time_total_us_ += us;
+  plan_time_max_us_ = std::max(plan_time_max_us_, us);
+  if (!res.found || res.trajectory.steps.empty()) {
+    // No path within the search bound: wait where we are and retry later.
+    ++r.failed_plans;
+    r.mode = Mode::Idle;
+    r.next_plan_at = w_.time + opt_.replan_after;
+    Trajectory stay;
+    stay.steps.push_back({req.start, w_.time, Decision::Wait, 0.0});
+    hub_.publish(v, stay);
+    r.traj = std::move(stay);
+    return;
+  }
+  ++r.plans;
+  hub_.publish(v, res.trajectory);
+  r.traj = std::move(res.trajectory);
+  r.k = 0;
+  r.still_since = w_.time;
+  start_segment(v);
+}
+
+void Simulator::start_segment(int v) {
+  VehicleRuntime& r = w_.vehicles[v];
+  const auto& st = r.traj.steps;
+  if (r.k + 1 >= st.size()) {
+    finish_trajectory(v);
+    return;
+  }
+  const TrajStep& cur = st[r.k];
+  switch (cur.d) {
+    case Decision::Wait:
+      r.mode = Mode::Waiting;
+      r.wait_until = w_.time + cur.wait;
+      return;
+    case Decision::Rot:
+      r.mode = Mode::Rotating;
+      r.rotate_to = orient_angle(toggled(cur.s.r));
+      return;
+    default: {
+      std::size_t e = r.k;
+      while (!ends_leg(r.traj, e)) ++e;
+      r.leg_end = e + 1;
+      r.leg.clear();
+      for (std::size_t m = r.k; m <= r.leg_end; ++m) r.leg.push_back(grid_.index(st[m].s.cell));
+      r.aim = 0;
+      r.mode = Mode::Moving;
+      r.still_since = w_.time;
+      return;
+    }
+  }
+}
+
+void Simulator::finish_trajectory(int v) {
+  VehicleRuntime& r = w_.vehicles[v];
+  r.mode = Mode::Idle;
+  const VehicleState& s = w_.states[v];
+  if (r.has_target && grid_.cell_at(s.x, s.y) == r.target) {
+    ++r.missions;
+    r.last_arrival = w_.time;
+    draw_target(v);
+  }
+  r.next_plan_at = w_.time;
+}
+
+double Simulator::along_to_w(int v) const {
+  // Remaining distance to the leg's break point w along the direction of travel, cells.
+  const VehicleRuntime& r = w_.vehicles[v];
+  const VehicleState& s = w_.states[v];
+  const Cell wc = grid_.cell(r.leg.back());
+  const Dir d = move_dir(r.traj.steps[r.k].d);
+  const int sign = (d == Dir::E || d == Dir::N) ? 1 : -1;
+  return is_horizontal(d) ? grid_.ahead(s.x, centre(wc.i), sign) : grid_.ahead(s.y, centre(wc.j), sign);
+}
+
+void Simulator::reserve_vehicle(int v) {
+  VehicleRuntime& r = w_.vehicles[v];
+  const VehicleState& s = w_.states[v];
+  footprint_cells(grid_, sc_.footprint, s.x, s.y, s.theta, keep_);
+  if (r.mode == Mode::Moving) {
+    const Limits& lim = sc_.limits;
+    const int n = static_cast<int>(r.leg.size()) - 1;
+    const double to_w = along_to_w(v);
+    const double progress = n - to_w;  // cells travelled along the leg
+    const int m = std::clamp(static_cast<int>(std::floor(progress + 0.5)), 0, n);
+    const double lookahead = lim.v_max * lim.v_max / (2.0 * lim.u_max) + 2.0 * sc_.hub_period * lim.v_max + 0.5;
+    const double gd = std::min(lookahead, std::max(to_w, 0.0));  // |q - g|
+    const int g_cell = std::clamp(static_cast<int>(std::floor(progress + gd + 0.5)), 0, n);
+    if (!hub_.holds(v, r.leg[g_cell])) {
+      const int want = std::min(n, m + static_cast<int>(std::ceil(gd - 1e-9)));
+      if (want > m) hub_.request(v, std::span<const int>(r.leg.data() + m + 1, want - m));
+    }
+    int aim = m;
+    while (aim < n && hub_.holds(v, r.leg[aim + 1])) ++aim;
+    r.aim = std::max(aim, r.aim);
+    for (int k = m; k <= r.aim; ++k) keep_.push_back(r.leg[k]);
+  }
+  hub_.release_except(v, keep_);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Controllers: what each vehicle asks of the dynamics this step.
+
+void Simulator::controllers() {
+  for (int v = 0; v < sc_.vehicle_count; ++v) {
+    const VehicleRuntime& r = w_.vehicles[v];
+    const VehicleState& s = w_.states[v];
+    MotionGoal& g = goals_[v];
+    const Cell here = grid_.cell_at(s.x, s.y);
+    switch (r.mode) {
+      case Mode::Moving: {
+        const Cell a = grid_.cell(r.leg[r.aim]);
+        const Dir d = move_dir(r.traj.steps[r.k].d);
+        const Orient ax = r.traj.steps[r.k].s.r;
+        g = {MotionGoal::Kind::Translate, ax, (d == Dir::E || d == Dir::N) ? 1 : -1, centre(a.i), centre(a.j),
+             orient_angle(ax)};
+        break;
+      }
+      case Mode::Rotating:
+        g = {MotionGoal::Kind::Rotate, orient_of(s.theta), 1, centre(here.i), centre(here.j), r.rotate_to};
+        break;
+      default:
+        g = {MotionGoal::Kind::Hold, orient_of(s.theta), 1, centre(here.i), centre(here.j),
+             orient_angle(orient_of(s.theta))};
+        break;
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Executors: arrivals at break points, ends of turns and waits, odometry.
+
+void Simulator::advance_executors(const std::vector<VehicleState>& before) {
+  const double tol = dyn_->arrive_tol();
+  const double rest = dyn_->rest_tol();
+  for (int v = 0; v < sc_.vehicle_count; ++v) {
+    VehicleRuntime& r = w_.vehicles[v];
+    const VehicleState& s = w_.states[v];
+    const double moved = std::abs(grid_.delta(before[v].x, s.x)) + std::abs(grid_.delta(before[v].y, s.y));
+    r.odometer += moved;
+    // Chain segments that end this step (a turn may start right after a leg ends).
+    for (int guard = 0; guard < 4; ++guard) {
+      bool done = false;
+      switch (r.mode) {
+        case Mode::Moving:
+          if (moved > tol || std::abs(s.v) > rest) r.still_since = w_.time;
+          done = r.aim + 1 == static_cast<int>(r.leg.size()) && std::abs(along_to_w(v)) <= tol && std::abs(s.v) <= rest;
+          if (done) r.k = r.leg_end;
+          break;
+        case Mode::Rotating:
+          done = std::abs(s.theta - r.rotate_to) <= tol && std::abs(s.omega) <= rest;
+          if (done) ++r.k;
+          break;
+        case Mode::Waiting:
+          done = w_.time >= r.wait_until - 1e-9;
+          if (done) ++r.k;
+          break;
+        case Mode::Idle:
+          break;
+      }
+      if (!done) break;
+      start_segment(v);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+void Simulator::step() {
+  if (w_.step % round_steps_ == 0) hub_round();
+  controllers();
+  before_ = w_.states;
+  dyn_->step(goals_, sc_.dt, w_.states);
+  ++w_.step;
+  w_.time = static_cast<double>(w_.step) * sc_.dt;
+  advance_executors(before_);
+  const std::string first = monitor_.check(hub_, w_.states, w_.time, safety_);
+  safety_.vehicle_contacts = dyn_->vehicle_contacts();
+  if (strict_ && (!first.empty() || safety_.vehicle_contacts > 0)) {
+    throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"
+                                    : first);
+  }
+}
+
+void Simulator::run_until(double t, const std::function<void(const Simulator&)>& progress) {
+  const long last = std::lround(t / sc_.dt);
+  while (w_.step < last) {
+    step();
+    if (progress && w_.step % 1000 == 0) progress(*this);
+  }
+}
+
+RunSummary Simulator::summary() const {
+  RunSummary s;
+  s.sim_time_s = w_.time;
+  double dist = 0.0;
+  for (const VehicleRuntime& r : w_.vehicles) {
+    dist += r.odometer;
+    s.missions_completed += r.missions;
+    s.plans += r.plans;
+    s.failed_plans += r.failed_plans;
+  }
+  const int n = static_cast<int>(w_.vehicles.size());
+  if (w_.time > 0 && n > 0) {
+    s.avg_speed = dist / n / w_.time;
+    s.throughput = s.missions_completed / w_.time;
+  }
+  const long calls = s.plans + s.failed_plans;
+  s.plan_time_mean_us = calls ? plan_time_total_us_ / calls : 0.0;
+  s.plan_time_max_us = plan_time_max_us_;
+  s.safety = safety_;
+  return s;
+}
+
+}  // namespace hw

@@ -203,6 +203,7 @@ Scenario parse_root(YAML::Node root, const std::string& file) {
       if (v["targets"]) {
         const YAML::Node t = v["targets"];
         if (!t.IsSequence()) rd.fail(t, "'" + name + ".targets' must be a list of cells");
+        d.random_targets = false;
         for (std::size_t m = 0; m < t.size(); ++m) {
           d.targets.push_back(rd.cell(t[m], name + ".targets[" + std::to_string(m) + "]", sc.grid_size));
         }

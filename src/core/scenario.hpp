@@ -17,7 +17,8 @@ namespace hw {
 struct VehicleDef {
   Cell start;                 ///< start cell
   Orient heading = Orient::H; ///< start orientation class
-  std::vector<Cell> targets;  ///< targets visited in order (empty: random targets forever)
+  std::vector<Cell> targets;  ///< targets visited in order, then the vehicle stays
+  bool random_targets = true; ///< true when no `targets` key was given: uniform random targets forever
 };
 
 /// Which planner to use and its parameters.

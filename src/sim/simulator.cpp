@@ -60,7 +60,7 @@ void Simulator::draw_target(int v) {
   VehicleRuntime& r = w_.vehicles[v];
   const VehicleState& s = w_.states[v];
   const Cell here = grid_.cell_at(s.x, s.y);
-  if (!sc_.vehicles.empty() && !sc_.vehicles[v].targets.empty()) {
+  if (!sc_.vehicles.empty() && !sc_.vehicles[v].random_targets) {
     const auto& list = sc_.vehicles[v].targets;
     r.has_target = r.next_target < list.size();
     if (r.has_target) r.target = list[r.next_target++];

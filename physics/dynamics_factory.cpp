@@ -15,7 +15,7 @@ std::unique_ptr<Dynamics> make_dynamics(const std::string& name, const DynamicsD
   }
   std::string list;
   for (const auto& n : dynamics_names()) list += (list.empty() ? "" : ", ") + n;
-  throw InputError(file, line, col, "unknown dynamics '" + name + "' (known: " + list + ")");
+  throw InputError(line > 0 ? file : file + " (command line)", line, col, "unknown dynamics '" + name + "' (known: " + list + ")");
 }
 
 }  // namespace hw

@@ -40,7 +40,8 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
   if (!known) {
     std::string list;
     for (const auto& n : planner_names()) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(sc.file, sc.planner.line, sc.planner.col, "unknown planner '" + name + "' (known: " + list + ")");
+    throw InputError(sc.planner.line > 0 ? sc.file : sc.file + " (command line)", sc.planner.line, sc.planner.col,
+                     "unknown planner '" + name + "' (known: " + list + ")");
   }
   const std::vector<ParamSpec> specs = planner_specs(name);
   sc.planner.common.check_known(shared_specs(), "'planner' (per-planner parameters go in 'planner." + name + "')");

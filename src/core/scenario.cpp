@@ -16,12 +16,18 @@ namespace {
 /// Reads typed values out of a YAML tree, reporting errors at the node's place in the file.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, std::vector<YAML::Node> from_cli) : file_(std::move(file)), cli_(std::move(from_cli)) {}
 
   [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const {
     const YAML::Mark m = n.Mark();
-    if (m.line < 0) throw InputError(file_ + " (--set)", 0, 0, msg);
+    if (from_cli(n)) throw InputError(file_ + " (--set)", 0, 0, msg);
     throw InputError(file_, m.line + 1, m.column + 1, msg);
+  }
+
+  bool from_cli(const YAML::Node& n) const {
+    bool cli = n.Mark().line < 0;
+    for (const YAML::Node& c : cli_) cli = cli || c.is(n);
+    return cli;
   }
 
   void require_map(const YAML::Node& n, const std::string& what) const {
@@ -97,7 +103,7 @@ class Reader {
       const std::string k = it->first.Scalar();
       if (prefix.empty() && skip.count(k)) continue;
       const std::string key = prefix.empty() ? k : prefix + "." + k;
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;
       if (v.IsMap()) {
         params(v, key, out, skip);
         continue;
@@ -105,8 +111,8 @@ class Reader {
       if (!v.IsScalar()) fail(v, "'" + key + "' must be a number");
       ParamSet::Entry e;
       const YAML::Mark m = v.Mark();
-      e.line = m.line < 0 ? 0 : m.line + 1;
-      e.col = m.line < 0 ? 0 : m.column + 1;
+      e.line = from_cli(v) ? 0 : m.line + 1;
+      e.col = from_cli(v) ? 0 : m.column + 1;
       bool b = false;
       if (YAML::convert<bool>::decode(v, b) && v.Scalar() != "0" && v.Scalar() != "1") {
         e.value = b ? 1.0 : 0.0;
@@ -121,9 +127,23 @@ class Reader {
 
  private:
   std::string file_;
+  std::vector<YAML::Node> cli_;  // nodes that came from --set (their marks point into the override text)
 };
 
-void apply_override(YAML::Node root, const Override& o) {
+/// Collects a node and all its descendants.
+void collect(const YAML::Node& n, std::vector<YAML::Node>& out) {
+  out.push_back(n);
+  if (n.IsSequence()) {
+    for (const auto& c : n) collect(c, out);
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      collect(it->first, out);
+      collect(it->second, out);
+    }
+  }
+}
+
+YAML::Node apply_override(YAML::Node root, const Override& o) {
   std::vector<std::string> parts;
   std::stringstream ss(o.key);
   for (std::string p; std::getline(ss, p, '.');) {
@@ -148,13 +168,14 @@ void apply_override(YAML::Node root, const Override& o) {
     node.reset(next);
   }
   node[parts.back()] = value;
+  return value;
 }
 
 const std::set<std::string> kTopKeys = {"grid", "vehicles", "limits", "hub", "physics", "dynamics", "planner",
                                         "seed", "duration", "outputs"};
 
-Scenario parse_root(YAML::Node root, const std::string& file) {
-  Reader rd(file);
+Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::Node> from_cli) {
+  Reader rd(file, std::move(from_cli));
   if (!root || root.IsNull()) throw InputError(file, 1, 1, "empty scenario: expected a map with at least 'grid'");
   if (!root.IsMap()) rd.fail(root, "a scenario must be a YAML map of sections (grid, vehicles, ...)");
   rd.check_keys(root, kTopKeys, "the scenario");
@@ -265,8 +286,8 @@ Scenario parse_root(YAML::Node root, const std::string& file) {
   }
   if (const YAML::Node dn = root["dynamics"]) {
     sc.dynamics = rd.string(dn, "dynamics");
-    sc.dynamics_line = dn.Mark().line + 1;
-    sc.dynamics_col = dn.Mark().column + 1;
+    sc.dynamics_line = rd.from_cli(dn) ? 0 : dn.Mark().line + 1;
+    sc.dynamics_col = rd.from_cli(dn) ? 0 : dn.Mark().column + 1;
   }
 
   // planner
@@ -274,14 +295,14 @@ Scenario parse_root(YAML::Node root, const std::string& file) {
     sc.planner.common.file = file;
     if (pl.IsScalar()) {
       sc.planner.name = pl.Scalar();
-      sc.planner.line = pl.Mark().line + 1;
-      sc.planner.col = pl.Mark().column + 1;
+      sc.planner.line = rd.from_cli(pl) ? 0 : pl.Mark().line + 1;
+      sc.planner.col = rd.from_cli(pl) ? 0 : pl.Mark().column + 1;
     } else {
       rd.require_map(pl, "planner");
       if (!pl["name"]) rd.fail(pl, "missing required key 'planner.name'");
       sc.planner.name = rd.string(pl["name"], "planner.name");
-      sc.planner.line = pl["name"].Mark().line + 1;
-      sc.planner.col = pl["name"].Mark().column + 1;
+      sc.planner.line = rd.from_cli(pl["name"]) ? 0 : pl["name"].Mark().line + 1;
+      sc.planner.col = rd.from_cli(pl["name"]) ? 0 : pl["name"].Mark().column + 1;
       // Sub-maps named after a planner are per-planner blocks; everything else is common.
       static const std::set<std::string> kPlanners = {"astar", "myopic", "rba", "fha", "aha", "whca"};
       std::set<std::string> skip = {"name"};
@@ -344,10 +365,11 @@ Scenario parse_scenario(const std::string& yaml, const std::string& name, const 
   if (!overrides.empty()) {
     if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     if (!root.IsMap()) throw InputError(name, 1, 1, "a scenario must be a YAML map of sections (grid, vehicles, ...)");
-    for (const Override& o : overrides) apply_override(root, o);
   }
+  std::vector<YAML::Node> from_cli;
+  for (const Override& o : overrides) collect(apply_override(root, o), from_cli);
   try {
-    return parse_root(root, name);
+    return parse_root(root, name, std::move(from_cli));
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.line + 1, e.mark.column + 1, e.msg);
   }

@@ -1,0 +1,58 @@
+#pragma once
+// Runs the highways executable from tests and captures exit code, stdout and stderr.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace hw::test {
+
+/// Result of one command.
+struct CmdResult {
+  int code = -1;     ///< exit code
+  std::string out;   ///< stdout
+  std::string err;   ///< stderr
+};
+
+/// A fresh empty temporary directory for one test.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  auto p = std::filesystem::temp_directory_path() / ("highways_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+/// Reads a whole file ("" if missing).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs `highways ARGS` (a shell-quoted argument string) with stdin from /dev/null.
+inline CmdResult highways(const std::string& args) {
+  static int counter = 0;
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const auto out = dir / ("hw_out_" + tag), err = dir / ("hw_err_" + tag);
+  const std::string cmd = std::string(HIGHWAYS_BINARY) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
+  const int st = std::system(cmd.c_str());
+  CmdResult r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+/// Writes text to a file.
+inline void write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+}  // namespace hw::test

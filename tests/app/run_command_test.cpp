@@ -1,0 +1,139 @@
+// `highways run` end to end: summary, JSON fields, determinism, bad input, strict mode.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+#include "tests/app/cli_util.hpp"
+
+namespace hw {
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* kSmall = "grid: {size: 12}\ndynamics: ideal\nvehicles: {count: 20}\nduration: 30\nseed: 4\n";
+}
+
+TEST(RunCommand, WritesTheRunJson) {
+  const auto dir = test::temp_dir("json");
+  test::write(dir / "s.yaml", kSmall);
+  const auto r = test::highways("run " + (dir / "s.yaml").string() + " --json " + (dir / "r.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("average speed"), std::string::npos);
+  const auto j = nlohmann::json::parse(test::slurp(dir / "r.json"));
+  for (const char* k : {"planner", "dynamics", "grid", "vehicles", "seed", "sim_time_s", "wall_time_s",
+                        "realtime_factor", "avg_speed", "missions_completed", "throughput", "safety"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  for (const char* k : {"reservation_overlaps", "footprint_outside", "cannot_stop", "vehicle_contacts"}) {
+    EXPECT_EQ(j["safety"][k], 0) << k;
+  }
+  EXPECT_EQ(j["vehicles"], 20);
+  EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), 30.0);
+  EXPECT_NEAR(j["throughput"].get<double>(), j["missions_completed"].get<double>() / 30.0, 1e-12);
+}
+
+TEST(RunCommand, SameSeedSameJsonApartFromTiming) {
+  const auto dir = test::temp_dir("det");
+  test::write(dir / "s.yaml", kSmall);
+  auto run = [&](const std::string& name, const std::string& extra) {
+    const auto r = test::highways("run " + (dir / "s.yaml").string() + " --quiet " + extra + " --json " +
+                                  (dir / name).string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(test::slurp(dir / name));
+    for (const char* k : {"wall_time_s", "realtime_factor", "plan_time_mean_us", "plan_time_max_us"}) j.erase(k);
+    return j;
+  };
+  const auto a = run("a.json", ""), b = run("b.json", ""), c = run("c.json", "--seed 5");
+  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_NE(a.dump(), c.dump());  // the seed matters
+}
+
+TEST(RunCommand, CommandLineOptionsOverrideTheFile) {
+  const auto dir = test::temp_dir("opts");
+  test::write(dir / "s.yaml", kSmall);
+  const auto r = test::highways("run " + (dir / "s.yaml").string() +
+                                " --vehicles 7 --duration 5 --seed 9 --set limits.v_max=2 --json " +
+                                (dir / "r.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::slurp(dir / "r.json"));
+  EXPECT_EQ(j["vehicles"], 7);
+  EXPECT_EQ(j["seed"], 9);
+  EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), 5.0);
+}
+
+struct BadCase {
+  const char* name;
+  const char* yaml;
+  const char* args;
+  const char* where;  // expected "FILE:LINE:COL" suffix after the file name ("" = only the file)
+};
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, OneLineExitTwoNoOutput) {
+  const BadCase& c = GetParam();
+  const auto dir = test::temp_dir(std::string("bad_") + c.name);
+  const auto file = dir / "bad.yaml";
+  test::write(file, c.yaml);
+  const auto json = dir / "r.json";
+  const auto r = test::highways("run " + file.string() + " " + c.args + " --json " + json.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(file.string() + c.where), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(json)) << "partial output written";
+  EXPECT_EQ(fs::directory_iterator(dir) == fs::directory_iterator(), false);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u) << "only the scenario file may be in the directory";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInput,
+    ::testing::Values(
+        BadCase{"syntax", "grid: {size: 10\nvehicles: {count: 3}\n", "", ":2:"},
+        BadCase{"type", "grid: {size: abc}\nvehicles: {count: 3}\n", "", ":1:14:"},
+        BadCase{"missing", "grid: {size: 10}\n", "", ":1:1:"},
+        BadCase{"unknown", "grid: {size: 10}\nvehicles: {count: 3, colour: red}\n", "", ":2:22:"},
+        BadCase{"nonpositive", "grid: {size: 10}\nvehicles: {count: 3}\nphysics: {dt: 0}\n", "", ":3:15:"},
+        BadCase{"crowded", "grid: {size: 3}\nvehicles: {count: 10}\n", "", ":2:19:"},
+        BadCase{"samestart", "grid: {size: 5}\nvehicles:\n  list:\n  - {start: [1, 1]}\n  - {start: [1, 1]}\n", "",
+                ":5:13:"},
+        BadCase{"offgrid", "grid: {size: 5}\nvehicles:\n  list:\n  - {start: [1, 1], targets: [[5, 0]]}\n", "",
+                ":4:31:"},
+        BadCase{"planner", "grid: {size: 10}\nvehicles: {count: 3}\nplanner: {name: dijkstra}\n", "", ":3:17:"},
+        BadCase{"plannerparam", "grid: {size: 10}\nvehicles: {count: 3}\nplanner: {name: astar, foo: 1}\n", "",
+                ":3:29:"},
+        BadCase{"dynamics", "grid: {size: 10}\nvehicles: {count: 3}\ndynamics: mujoco\n", "", ":3:11:"},
+        BadCase{"override", "grid: {size: 10}\nvehicles: {count: 3}\n", "--set grid.size=-3", " (--set)"},
+        BadCase{"cliplanner", "grid: {size: 10}\nvehicles: {count: 3}\n", "--planner nope", ""},
+        BadCase{"binary", "\x01\x02\x00\xff\xfe garbage", "", ":1:1:"}));
+
+TEST(RunCommand, MissingFileAndDirectoryAreInputErrors) {
+  const auto dir = test::temp_dir("missing");
+  auto r = test::highways("run " + (dir / "nope.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nope.yaml"), std::string::npos);
+  r = test::highways("run " + dir.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("directory"), std::string::npos);
+  r = test::highways("run " + (dir / "nope.yaml").string() + " --bogus-flag");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(RunCommand, UnwritableJsonIsAnInputError) {
+  const auto dir = test::temp_dir("unwritable");
+  test::write(dir / "s.yaml", kSmall);
+  const auto r = test::highways("run " + (dir / "s.yaml").string() + " --json " + (dir / "no/such/dir/r.json").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
+}
+
+TEST(RunCommand, HelpOnEverySubcommand) {
+  EXPECT_EQ(test::highways("--help").code, 0);
+  const auto r = test::highways("run --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("--strict"), std::string::npos);
+}
+
+}  // namespace hw

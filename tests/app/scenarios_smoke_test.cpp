@@ -1,0 +1,32 @@
+// Every file under scenarios/ loads and runs briefly (ideal dynamics, a few simulated seconds).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "src/app/setup.hpp"
+
+namespace hw {
+
+TEST(ScenariosSmoke, EveryScenarioFileLoadsAndRuns) {
+  namespace fs = std::filesystem;
+  int count = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(HIGHWAYS_SOURCE_DIR) / "scenarios")) {
+    if (!e.is_regular_file() || (e.path().extension() != ".yaml" && e.path().extension() != ".yml")) continue;
+    SCOPED_TRACE(e.path().string());
+    // Sweep files are not scenarios: they name a base scenario.
+    if (e.path().filename().string().find("sweep") != std::string::npos) continue;
+    ++count;
+    try {
+      const Scenario sc = load_scenario(e.path().string(), {{"dynamics", "ideal"}});
+      auto sim = make_simulator(sc);
+      sim->set_strict(true);
+      sim->run_until(std::min(sc.duration, 3.0));
+      EXPECT_EQ(sim->summary().safety.total(), 0);
+    } catch (const std::exception& ex) {
+      ADD_FAILURE() << ex.what();
+    }
+  }
+  EXPECT_GE(count, 1);
+}
+
+}  // namespace hw

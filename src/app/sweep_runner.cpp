@@ -1,0 +1,62 @@
+#include "src/app/sweep_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <thread>
+
+#include "src/app/run_json.hpp"
+#include "src/app/setup.hpp"
+#include "src/app/sweep_progress.hpp"
+
+namespace hw {
+namespace {
+
+nlohmann::json run_with(const RunJob& job, const std::function<void(double)>& frac) {
+  const Scenario sc = load_scenario(job.scenario, job.overrides);
+  auto sim = make_simulator(sc);
+  const auto t0 = std::chrono::steady_clock::now();
+  sim->run_until(sc.duration, [&](const Simulator& s) {
+    if (frac) frac(s.world().time / sc.duration);
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json j = run_json(*sim, wall);
+  if (!job.json_out.empty()) write_file_atomic(job.json_out, j.dump(2) + "\n");
+  return j;
+}
+
+}  // namespace
+
+int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+nlohmann::json run_one(const RunJob& job) { return run_with(job, {}); }
+
+std::vector<RunOutcome> run_jobs(const std::vector<RunJob>& jobs, int threads, const std::string& label,
+                                 bool progress) {
+  std::vector<RunOutcome> out(jobs.size());
+  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
+  SweepProgress bar(label, static_cast<int>(jobs.size()), n, progress);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&](int slot) {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= jobs.size()) return;
+      try {
+        out[k].json = run_with(jobs[k], [&](double f) { bar.partial(slot, f); });
+        out[k].ok = true;
+      } catch (const std::exception& e) {
+        out[k].error = e.what();
+      }
+      bar.done(slot);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& th : pool) th.join();
+  bar.finish();
+  return out;
+}
+
+}  // namespace hw

@@ -1,0 +1,275 @@
+#include "src/app/sweep_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "src/app/setup.hpp"
+#include "src/core/input_error.hpp"
+
+namespace hw {
+namespace {
+
+[[noreturn]] void fail_at(const std::string& file, const YAML::Node& n, const std::string& msg) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) throw InputError(file, 0, 0, msg);
+  throw InputError(file, m.line + 1, m.column + 1, msg);
+}
+
+/// YAML text of a node: scalars as written, collections in flow style.
+std::string yaml_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+/// Flattens nested maps into dotted overrides; sequences and scalars are leaves.
+void flatten(const YAML::Node& map, const std::string& prefix, std::vector<Override>& out) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = prefix.empty() ? it->first.Scalar() : prefix + "." + it->first.Scalar();
+    if (it->second.IsMap()) flatten(it->second, key, out);
+    else out.push_back({key, yaml_text(it->second)});
+  }
+}
+
+double number(const std::string& file, const YAML::Node& n, const std::string& what) {
+  if (!n || !n.IsScalar()) fail_at(file, n, "'" + what + "' must be a number");
+  try {
+    const double v = n.as<double>();
+    if (!std::isfinite(v)) fail_at(file, n, "'" + what + "' must be finite");
+    return v;
+  } catch (const YAML::Exception&) {
+    fail_at(file, n, "'" + what + "' must be a number, got '" + n.Scalar() + "'");
+  }
+}
+
+/// Text of a range value: integers without a decimal point.
+std::string number_text(double v) {
+  if (std::abs(v - std::round(v)) < 1e-9 && std::abs(v) < 1e15) return std::to_string(std::llround(v));
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+std::vector<std::string> axis_values(const std::string& file, const std::string& key, const YAML::Node& n) {
+  std::vector<std::string> out;
+  if (n.IsSequence()) {
+    if (n.size() == 0) fail_at(file, n, "sweep key '" + key + "' has no values");
+    for (const auto& v : n) out.push_back(yaml_text(v));
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (k != "from" && k != "to" && k != "step") {
+        fail_at(file, it->first, "unknown key '" + k + "' in range of '" + key + "' (known: from, to, step)");
+      }
+    }
+    if (!n["from"] || !n["to"]) fail_at(file, n, "a range for '" + key + "' needs 'from' and 'to' (and 'step')");
+    const double from = number(file, n["from"], key + ".from");
+    const double to = number(file, n["to"], key + ".to");
+    const double step = n["step"] ? number(file, n["step"], key + ".step") : 1.0;
+    if (!(step > 0)) fail_at(file, n["step"], "'" + key + ".step' must be positive");
+    if (to < from) fail_at(file, n["to"], "'" + key + ".to' is below 'from'");
+    const double count = std::floor((to - from) / step + 1e-9) + 1;
+    if (count > 100000) fail_at(file, n, "range of '" + key + "' has more than 100000 values");
+    for (long k = 0; k < static_cast<long>(count); ++k) out.push_back(number_text(from + k * step));
+  } else {
+    out.push_back(yaml_text(n));
+  }
+  return out;
+}
+
+std::vector<std::string> string_list(const std::string& file, const YAML::Node& n, const std::string& what) {
+  std::vector<std::string> out;
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence()) fail_at(file, n, "'" + what + "' must be a name or a list of names");
+  for (const auto& v : n) {
+    if (!v.IsScalar()) fail_at(file, v, "'" + what + "' must be a list of names");
+    out.push_back(v.Scalar());
+  }
+  return out;
+}
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a " + what);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, "cannot open " + what);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
+  }
+}
+
+std::string resolve(const std::string& file, const std::string& rel) {
+  namespace fs = std::filesystem;
+  fs::path p(rel);
+  if (p.is_relative()) p = fs::path(file).parent_path() / p;
+  return p.lexically_normal().string();
+}
+
+}  // namespace
+
+std::string sweep_override_key(const std::string& key) {
+  if (key == "planner") return "planner.name";
+  if (key == "vehicles") return "vehicles.count";
+  return key;  // seed, duration, dynamics and dotted keys are scenario keys already
+}
+
+SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
+  const YAML::Node root = load_yaml(yaml, name);
+  if (!root || !root.IsMap()) throw InputError(name, 1, 1, "a sweep file must be a map with 'base' and 'sweep'");
+  static const std::set<std::string> kKeys = {"base", "include", "set", "sweep", "plot"};
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (!kKeys.count(it->first.Scalar())) {
+      fail_at(name, it->first, "unknown key '" + it->first.Scalar() + "' in the sweep file (known: base, include, plot, set, sweep)");
+    }
+  }
+  SweepSpec spec;
+  spec.file = name;
+  if (!root["base"]) throw InputError(name, 1, 1, "missing required key 'base' (the scenario to sweep)");
+  if (!root["base"].IsScalar()) fail_at(name, root["base"], "'base' must be a file name");
+  spec.base = resolve(name, root["base"].Scalar());
+  if (const YAML::Node inc = root["include"]) {
+    for (const std::string& f : string_list(name, inc, "include")) {
+      const std::string path = resolve(name, f);
+      const YAML::Node frag = load_yaml(read_text(path, "YAML fragment"), path);
+      if (!frag.IsMap()) throw InputError(path, 1, 1, "an included fragment must be a map of scenario keys");
+      flatten(frag, "", spec.fixed);
+    }
+  }
+  if (const YAML::Node set = root["set"]) {
+    if (!set.IsMap()) fail_at(name, set, "'set' must be a map of scenario keys");
+    flatten(set, "", spec.fixed);
+  }
+  const YAML::Node sw = root["sweep"];
+  if (!sw) throw InputError(name, 1, 1, "missing required key 'sweep' (a map of keys to lists of values)");
+  if (!sw.IsMap() || sw.size() == 0) fail_at(name, sw, "'sweep' must be a non-empty map of keys to lists of values");
+  for (auto it = sw.begin(); it != sw.end(); ++it) {
+    SweepAxis a;
+    a.key = it->first.Scalar();
+    a.line = it->first.Mark().line + 1;
+    a.col = it->first.Mark().column + 1;
+    if (a.key.empty() || a.key.front() == '.' || a.key.back() == '.' || a.key.find("..") != std::string::npos) {
+      fail_at(name, it->first, "bad sweep key '" + a.key + "'");
+    }
+    for (const auto& b : spec.axes) {
+      if (sweep_override_key(b.key) == sweep_override_key(a.key)) fail_at(name, it->first, "key '" + a.key + "' is swept twice");
+    }
+    a.values = axis_values(name, a.key, it->second);
+    spec.axes.push_back(a);
+  }
+  if (const YAML::Node pl = root["plot"]) {
+    if (!pl.IsMap()) fail_at(name, pl, "'plot' must be a map (x, y, series)");
+    for (auto it = pl.begin(); it != pl.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (k == "x") {
+        if (!it->second.IsScalar()) fail_at(name, it->second, "'plot.x' must be a column name");
+        spec.plot.x = it->second.Scalar();
+      } else if (k == "y") {
+        spec.plot.y = string_list(name, it->second, "plot.y");
+      } else if (k == "series") {
+        spec.plot.series = string_list(name, it->second, "plot.series");
+      } else {
+        fail_at(name, it->first, "unknown key '" + k + "' in 'plot' (known: series, x, y)");
+      }
+    }
+  }
+  std::size_t total = 1;
+  for (const auto& a : spec.axes) {
+    total *= a.values.size();
+    if (total > 1000000) fail_at(name, sw, "the sweep has more than 1000000 runs");
+  }
+  return spec;
+}
+
+SweepSpec load_sweep(const std::string& path) { return parse_sweep(read_text(path, "sweep file"), path); }
+
+std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
+  std::size_t total = 1;
+  for (const auto& a : spec.axes) total *= a.values.size();
+  std::vector<SweepRun> runs;
+  runs.reserve(total);
+  std::vector<std::size_t> idx(spec.axes.size(), 0);
+  for (std::size_t r = 0; r < total; ++r) {
+    SweepRun run;
+    run.id = static_cast<int>(r + 1);
+    run.overrides = spec.fixed;
+    for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+      const std::string& v = spec.axes[a].values[idx[a]];
+      run.values.emplace_back(spec.axes[a].key, v);
+      run.overrides.push_back({sweep_override_key(spec.axes[a].key), v});
+    }
+    runs.push_back(std::move(run));
+    for (std::size_t a = spec.axes.size(); a-- > 0;) {
+      if (++idx[a] < spec.axes[a].values.size()) break;
+      idx[a] = 0;
+    }
+  }
+  return runs;
+}
+
+void validate_sweep(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
+  std::set<std::string> seen;  // the same scenario text (apart from seeds) need not be checked twice
+  for (const SweepRun& run : runs) {
+    std::string sig;
+    for (const auto& o : run.overrides) {
+      if (o.key != "seed") sig += o.key + "=" + o.value + "\n";
+    }
+    if (!seen.insert(sig).second) continue;
+    try {
+      const Scenario sc = load_scenario(spec.base, run.overrides);
+      (void)make_simulator(sc);
+    } catch (const InputError& e) {
+      std::string what;
+      for (const auto& [k, v] : run.values) what += (what.empty() ? "" : ", ") + k + "=" + v;
+      int line = 1, col = 1;
+      if (!spec.axes.empty()) {
+        line = spec.axes.front().line;
+        col = spec.axes.front().col;
+      }
+      throw InputError(spec.file, line, col, "run " + std::to_string(run.id) + " (" + what + "): " + e.what());
+    }
+  }
+}
+
+std::string shell_quote(const std::string& s) {
+  bool plain = !s.empty();
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || std::string("/._-=:,+").find(c) != std::string::npos)) {
+      plain = false;
+    }
+  }
+  if (plain) return s;
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+std::string run_command_line(const std::string& exe, const SweepSpec& spec, const SweepRun& run,
+                             const std::string& json_path) {
+  const std::string base = std::filesystem::absolute(spec.base).lexically_normal().string();
+  std::string cmd = shell_quote(exe) + " run " + shell_quote(base);
+  for (const auto& o : run.overrides) cmd += " --set " + shell_quote(o.key + "=" + o.value);
+  cmd += " --quiet --json " + shell_quote(json_path);
+  return cmd;
+}
+
+}  // namespace hw

@@ -1,0 +1,105 @@
+// Sweep files: parsing, expansion into runs, errors located in the sweep file, shell quoting of job lines.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "src/app/sweep_spec.hpp"
+#include "src/core/input_error.hpp"
+#include "tests/app/cli_util.hpp"
+
+namespace hw {
+namespace {
+
+const std::string kData = std::string(HIGHWAYS_SOURCE_DIR) + "/tests/app/sweep_data/";
+
+std::string value_of(const SweepRun& r, const std::string& key) {
+  for (const auto& [k, v] : r.values)
+    if (k == key) return v;
+  return "<none>";
+}
+
+std::string override_of(const SweepRun& r, const std::string& key) {
+  std::string found = "<none>";
+  for (const auto& o : r.overrides)
+    if (o.key == key) found = o.value;  // the last one wins, as in load_scenario
+  return found;
+}
+
+}  // namespace
+
+TEST(SweepSpec, EveryCombinationOnceLastAxisFastest) {
+  const SweepSpec s = parse_sweep(
+      "base: tiny.yaml\nsweep:\n  planner: [astar]\n  vehicles: {from: 2, to: 6, step: 2}\n  seed: [1, 2]\n",
+      kData + "x.yaml");
+  EXPECT_EQ(s.base, std::filesystem::path(kData + "tiny.yaml").lexically_normal().string());
+  const auto runs = expand_sweep(s);
+  ASSERT_EQ(runs.size(), 6u);
+  std::set<std::string> combos;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    EXPECT_EQ(runs[k].id, static_cast<int>(k + 1));
+    combos.insert(value_of(runs[k], "vehicles") + "/" + value_of(runs[k], "seed"));
+    EXPECT_EQ(override_of(runs[k], "vehicles.count"), value_of(runs[k], "vehicles"));
+    EXPECT_EQ(override_of(runs[k], "planner.name"), "astar");
+  }
+  EXPECT_EQ(combos.size(), 6u);
+  EXPECT_EQ(value_of(runs[0], "seed"), "1");
+  EXPECT_EQ(value_of(runs[1], "seed"), "2");
+  EXPECT_EQ(value_of(runs[1], "vehicles"), "2");
+  EXPECT_EQ(value_of(runs[2], "vehicles"), "4");
+  EXPECT_EQ(value_of(runs[5], "vehicles"), "6");
+}
+
+TEST(SweepSpec, FixedSettingsComeBeforeSweptOnesAndNestedMapsFlatten) {
+  const SweepSpec s = parse_sweep(
+      "base: /abs/base.yaml\nset: {duration: 7, planner: {congestion: {tau: 3}}}\nsweep:\n  duration: [9]\n", "s.yaml");
+  EXPECT_EQ(s.base, "/abs/base.yaml");
+  const auto runs = expand_sweep(s);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(override_of(runs[0], "planner.congestion.tau"), "3");
+  EXPECT_EQ(override_of(runs[0], "duration"), "9");  // the swept value overrides the fixed one
+}
+
+TEST(SweepSpec, ErrorsPointAtTheSweepFile) {
+  try {
+    parse_sweep("base: a.yaml\nsweep:\n  seed: [1]\nplots: {}\n", "s.yaml");
+    FAIL() << "unknown key accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "s.yaml");
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.col(), 1);
+  }
+  EXPECT_THROW(parse_sweep("sweep: {seed: [1]}\n", "s.yaml"), InputError);                         // no base
+  EXPECT_THROW(parse_sweep("base: a.yaml\n", "s.yaml"), InputError);                                // no sweep
+  EXPECT_THROW(parse_sweep("base: a.yaml\nsweep: {seed: []}\n", "s.yaml"), InputError);            // no values
+  EXPECT_THROW(parse_sweep("base: a.yaml\nsweep: {seed: {from: 1, to: 3, step: 0}}\n", "s.yaml"), InputError);
+  EXPECT_THROW(parse_sweep("base: a.yaml\nsweep: {vehicles: [1], vehicles.count: [2]}\n", "s.yaml"), InputError);
+}
+
+TEST(SweepSpec, ValidationReportsTheBadRunAtTheSweepFile) {
+  SweepSpec s = parse_sweep("base: tiny.yaml\nsweep:\n  vehicles: [4, 1000]\n", kData + "bad.yaml");
+  try {
+    validate_sweep(s, expand_sweep(s));
+    FAIL() << "1000 vehicles on 64 cells accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), kData + "bad.yaml");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("run 2"), std::string::npos) << e.what();
+  }
+  s = parse_sweep("base: tiny.yaml\nsweep:\n  vehicles: [4, 8]\n", kData + "ok.yaml");
+  EXPECT_NO_THROW(validate_sweep(s, expand_sweep(s)));
+}
+
+TEST(SweepSpec, ShellQuotingSurvivesTheShell) {
+  const auto dir = test::temp_dir("sweep_quote");
+  for (const std::string text : {"plain", "with space", "it's", "a=\"b\" $HOME `x`", "semi;colon&"}) {
+    const std::string out = (dir / "o.txt").string();
+    const std::string cmd = "printf '%s' " + shell_quote(text) + " > " + shell_quote(out);
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(test::slurp(out), text);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace hw

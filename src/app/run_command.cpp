@@ -41,10 +41,25 @@ int do_run(const RunArgs& a) {
   const nlohmann::json j = run_json(*sim, wall);
   const RunSummary s = sim->summary();
   std::printf("%s: %d vehicles on %dx%d %s, planner %s, dynamics %s, %.0f s simulated in %.2f s wall (%.0fx real time)\n",
-              sc.file.c_str(), sc.vehicle_count, sc.grid_size, sc.grid_size, sc.wrap ? "torus" : "bounded grid",
+              sc.file.c_str(), sc.vehicle_count, sc.grid_size, sc.grid_height > 0 ? sc.grid_height : sc.grid_size, sc.wrap ? "torus" : "bounded grid",
               sc.planner.name.c_str(), sc.dynamics.c_str(), s.sim_time_s, wall, wall > 0 ? s.sim_time_s / wall : 0.0);
   std::printf("  average speed %.3f cells/s, %ld missions (%.3f per s), safety violations %ld\n", s.avg_speed,
               s.missions_completed, s.throughput, s.safety.total());
+  if (s.stall_events > 0) {
+    int shown = 0;
+    for (const StallEvent& e : sim->world().stalls) {
+      if (shown++ == 3) break;
+      std::fprintf(stderr, "highways: warning: %zu vehicle(s) made no progress for %.0f s from t=%.1f s (vehicles",
+                   e.vehicles.size(), sc.monitor.stall_after, e.detected_s - sc.monitor.stall_after);
+      for (std::size_t k = 0; k < e.vehicles.size() && k < 8; ++k) {
+        std::fprintf(stderr, " %d@[%d,%d]", e.vehicles[k], e.cells[k].i, e.cells[k].j);
+      }
+      std::fprintf(stderr, "%s)%s\n", e.vehicles.size() > 8 ? " ..." : "",
+                   e.cleared_s < 0 ? ", still stalled at the end" : "");
+    }
+    std::fprintf(stderr, "highways: warning: %ld stall event(s) in all, %ld still open at the end (JSON 'stalls')\n",
+                 s.stall_events, s.stalls_open);
+  }
   if (!json_path.empty()) write_file_atomic(json_path, j.dump(2) + "\n");
   return 0;
 }

@@ -15,9 +15,12 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   j["scenario"] = sc.file;
   j["planner"] = sc.planner.name;
   j["dynamics"] = sc.dynamics;
-  j["grid"] = {{"size", sc.grid_size}, {"wrap", sc.wrap}};
+  const Grid& grid = sim.grid();
+  j["grid"] = {{"size", sc.grid_size}, {"width", grid.width()}, {"height", grid.height()}, {"wrap", sc.wrap},
+               {"free_cells", grid.free_cells()}};
+  if (!sc.map_source.empty()) j["grid"]["map"] = sc.map_source;
   j["vehicles"] = sc.vehicle_count;
-  j["density"] = static_cast<double>(sc.vehicle_count) / (static_cast<double>(sc.grid_size) * sc.grid_size);
+  j["density"] = static_cast<double>(sc.vehicle_count) / grid.free_cells();  // vehicles per free cell
   j["seed"] = sc.seed;
   j["sim_time_s"] = s.sim_time_s;
   j["wall_time_s"] = wall_time_s;
@@ -29,9 +32,22 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   j["failed_plans"] = s.failed_plans;
   j["plan_time_mean_us"] = s.plan_time_mean_us;
   j["plan_time_max_us"] = s.plan_time_max_us;
+  j["faults_injected"] = s.faults_injected;
+  nlohmann::json stalls = nlohmann::json::array();
+  for (const StallEvent& e : sim.world().stalls) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const Cell& c : e.cells) cells.push_back({c.i, c.j});
+    stalls.push_back({{"detected_s", e.detected_s},
+                      {"cleared_s", e.cleared_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(e.cleared_s)},
+                      {"vehicles", e.vehicles},
+                      {"cells", cells}});
+  }
+  j["stalls"] = stalls;
+  j["stalls_open"] = s.stalls_open;
   j["safety"] = {{"reservation_overlaps", s.safety.reservation_overlaps},
                  {"footprint_outside", s.safety.footprint_outside},
                  {"cannot_stop", s.safety.cannot_stop},
+                 {"obstacle_contacts", s.safety.obstacle_contacts},
                  {"vehicle_contacts", s.safety.vehicle_contacts}};
   return j;
 }

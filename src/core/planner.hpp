@@ -34,6 +34,7 @@ struct PlannerOptions {
   double congestion_tau = 5.0;     ///< tau: time constant of the congestion level, s
   double congestion_c_max = 2.0;   ///< c_max: congestion level of a cell with a stopped vehicle, s
   int iterative_rounds = 1;        ///< planning rounds for vehicles planning in the same hub round (1 = off)
+  double iterative_step = 0.0;     ///< factor added to conflict costs each round (0: 1/(rounds-1)); last round 1
 };
 
 /// A grid planner. The hub is read-only: planners never reserve.

@@ -5,10 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "src/core/input_error.hpp"
+#include "src/core/map_data.hpp"
+#include "src/core/map_generator.hpp"
+#include "src/core/map_io.hpp"
 
 namespace hw {
 namespace {
@@ -86,13 +90,14 @@ class Reader {
     return n.Scalar();
   }
 
-  Cell cell(const YAML::Node& n, const std::string& key, int size) const {
+  Cell cell(const YAML::Node& n, const std::string& key, int size, int height = 0) const {
+    if (height <= 0) height = size;
     if (!n.IsSequence() || n.size() != 2) fail(n, "'" + key + "' must be a cell [i, j]");
     const long i = integer(n[0], key + "[0]", -1000000000L, 1000000000L);
     const long j = integer(n[1], key + "[1]", -1000000000L, 1000000000L);
-    if (i < 0 || j < 0 || i >= size || j >= size) {
+    if (i < 0 || j < 0 || i >= size || j >= height) {
       fail(n, "'" + key + "' = [" + std::to_string(i) + ", " + std::to_string(j) + "] is outside the " +
-                  std::to_string(size) + "x" + std::to_string(size) + " grid");
+                  std::to_string(size) + "x" + std::to_string(height) + " grid");
     }
     return {static_cast<int>(i), static_cast<int>(j)};
   }
@@ -172,7 +177,61 @@ YAML::Node apply_override(YAML::Node root, const Override& o) {
 }
 
 const std::set<std::string> kTopKeys = {"grid", "vehicles", "limits", "hub", "physics", "dynamics", "planner",
-                                        "seed", "duration", "outputs"};
+                                        "seed", "duration", "outputs", "map", "missions", "faults", "monitor"};
+
+/// True for the YAML spellings of infinity accepted by `limits.accel`.
+bool is_infinity(const YAML::Node& n) {
+  if (!n.IsScalar()) return false;
+  const std::string& v = n.Scalar();
+  return v == "inf" || v == "+inf" || v == ".inf" || v == "+.inf" || v == ".Inf" || v == ".INF" || v == "Inf" ||
+         v == "infinity" || v == "Infinity";
+}
+
+/// Reads `map:` ({file: PATH} or {warehouse: {...}}) into the scenario: size, obstacles, endpoints, homes.
+void parse_map(const Reader& rd, const YAML::Node& mp, Scenario& sc) {
+  rd.require_map(mp, "map");
+  rd.check_keys(mp, {"file", "warehouse"}, "'map'");
+  if (mp["file"] && mp["warehouse"]) rd.fail(mp, "give either 'map.file' or 'map.warehouse', not both");
+  MapData m;
+  if (mp["file"]) {
+    namespace fs = std::filesystem;
+    fs::path path = rd.string(mp["file"], "map.file");
+    if (path.is_relative() && sc.file != "<inline>") path = fs::path(sc.file).parent_path() / path;
+    std::error_code ec;
+    if (!fs::exists(path, ec)) rd.fail(mp["file"], "map file '" + path.string() + "' does not exist");
+    m = load_map_file(path.lexically_normal().string());
+    sc.map_source = "file " + path.lexically_normal().string();
+  } else if (mp["warehouse"]) {
+    const YAML::Node w = mp["warehouse"];
+    WarehouseParams p;
+    if (!w.IsNull()) {
+      rd.require_map(w, "map.warehouse");
+      rd.check_keys(w, {"shelf_rows", "blocks", "block_length", "home_pairs"}, "'map.warehouse'");
+      if (w["shelf_rows"]) p.shelf_rows = static_cast<int>(rd.integer(w["shelf_rows"], "map.warehouse.shelf_rows", 1, 1000));
+      if (w["blocks"]) p.blocks = static_cast<int>(rd.integer(w["blocks"], "map.warehouse.blocks", 1, 1000));
+      if (w["block_length"]) {
+        p.block_length = static_cast<int>(rd.integer(w["block_length"], "map.warehouse.block_length", 1, 1000));
+      }
+      if (w["home_pairs"]) p.home_pairs = static_cast<int>(rd.integer(w["home_pairs"], "map.warehouse.home_pairs", 0, 100));
+    }
+    if (warehouse_width(p) > kMaxMapSide || warehouse_height(p) > kMaxMapSide) {
+      rd.fail(w, "the generated warehouse would be larger than " + std::to_string(kMaxMapSide) + " cells on a side");
+    }
+    m = generate_warehouse(p);
+    sc.map_source = "warehouse";
+  } else {
+    rd.fail(mp, "'map' needs 'file' or 'warehouse'");
+  }
+  if (m.width < 2 && m.height < 2) rd.fail(mp, "the map must have at least two cells");
+  sc.grid_size = m.width;
+  sc.grid_height = m.height;
+  sc.wrap = false;
+  sc.blocked = std::move(m.blocked);
+  sc.endpoints = std::move(m.endpoints);
+  sc.homes = std::move(m.homes);
+}
+
+std::string cell_text(Cell c) { return "[" + std::to_string(c.i) + ", " + std::to_string(c.j) + "]"; }
 
 Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::Node> from_cli) {
   Reader rd(file, std::move(from_cli));
@@ -182,16 +241,64 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
   Scenario sc;
   sc.file = file;
 
-  // grid
+  // grid (or a map)
   const YAML::Node grid = root["grid"];
-  if (!grid) throw InputError(file, 1, 1, "missing required section 'grid'");
-  rd.require_map(grid, "grid");
-  rd.check_keys(grid, {"size", "wrap"}, "'grid'");
-  if (!grid["size"]) rd.fail(grid, "missing required key 'grid.size'");
-  sc.grid_size = static_cast<int>(rd.integer(grid["size"], "grid.size", 1, 4096));
-  if (sc.grid_size < 2) rd.fail(grid["size"], "'grid.size' must be at least 2");
-  if (grid["wrap"]) sc.wrap = rd.boolean(grid["wrap"], "grid.wrap");
-  const long cells = static_cast<long>(sc.grid_size) * sc.grid_size;
+  const YAML::Node map_node = root["map"];
+  if (!grid && !map_node) throw InputError(file, 1, 1, "missing required section 'grid' (or 'map')");
+  if (grid) {
+    rd.require_map(grid, "grid");
+    rd.check_keys(grid, {"size", "wrap", "obstacles"}, "'grid'");
+  }
+  if (map_node) {
+    if (grid && grid["size"]) rd.fail(grid["size"], "'grid.size' cannot be given with 'map': the map sets the size");
+    if (grid && grid["wrap"] && rd.boolean(grid["wrap"], "grid.wrap")) {
+      rd.fail(grid["wrap"], "maps are bounded: 'grid.wrap' must be false with 'map'");
+    }
+    parse_map(rd, map_node, sc);
+  } else {
+    if (!grid["size"]) rd.fail(grid, "missing required key 'grid.size'");
+    sc.grid_size = static_cast<int>(rd.integer(grid["size"], "grid.size", 1, 4096));
+    if (sc.grid_size < 2) rd.fail(grid["size"], "'grid.size' must be at least 2");
+    if (grid["wrap"]) sc.wrap = rd.boolean(grid["wrap"], "grid.wrap");
+  }
+  const int grid_h = sc.grid_height > 0 ? sc.grid_height : sc.grid_size;
+  if (grid && grid["obstacles"]) {
+    const YAML::Node obs = grid["obstacles"];
+    if (!obs.IsSequence()) rd.fail(obs, "'grid.obstacles' must be a list of cells [i, j]");
+    if (sc.blocked.empty()) sc.blocked.assign(static_cast<std::size_t>(sc.grid_size) * grid_h, 0);
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      const Cell c = rd.cell(obs[k], "grid.obstacles[" + std::to_string(k) + "]", sc.grid_size, grid_h);
+      sc.blocked[static_cast<std::size_t>(c.j) * sc.grid_size + c.i] = 1;
+    }
+  }
+  const Grid world = sc.make_grid();
+  const std::vector<int> comp = free_components(world);
+  const long cells = world.free_cells();
+  if (cells < 1) rd.fail(map_node ? map_node : grid, "every cell of the grid is an obstacle");
+
+  // missions
+  if (const YAML::Node mi = root["missions"]) {
+    rd.require_map(mi, "missions");
+    rd.check_keys(mi, {"targets", "starts"}, "'missions'");
+    if (mi["targets"]) {
+      const std::string t = rd.string(mi["targets"], "missions.targets");
+      if (t == "free") sc.targets = TargetCells::Free;
+      else if (t == "endpoints") sc.targets = TargetCells::Endpoints;
+      else rd.fail(mi["targets"], "'missions.targets' must be 'free' or 'endpoints', got '" + t + "'");
+      if (sc.targets == TargetCells::Endpoints && sc.endpoints.size() < 2) {
+        rd.fail(mi["targets"], "'missions.targets: endpoints' needs a map with at least two endpoint cells ('e')");
+      }
+    }
+    if (mi["starts"]) {
+      const std::string t = rd.string(mi["starts"], "missions.starts");
+      if (t == "free") sc.starts = StartCells::Free;
+      else if (t == "homes") sc.starts = StartCells::Homes;
+      else rd.fail(mi["starts"], "'missions.starts' must be 'free' or 'homes', got '" + t + "'");
+      if (sc.starts == StartCells::Homes && sc.homes.empty()) {
+        rd.fail(mi["starts"], "'missions.starts: homes' needs a map with home cells ('r')");
+      }
+    }
+  }
 
   // vehicles
   const YAML::Node veh = root["vehicles"];
@@ -210,7 +317,8 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
       rd.check_keys(v, {"start", "heading", "targets"}, "'" + name + "'");
       if (!v["start"]) rd.fail(v, "missing required key '" + name + ".start'");
       VehicleDef d;
-      d.start = rd.cell(v["start"], name + ".start", sc.grid_size);
+      d.start = rd.cell(v["start"], name + ".start", sc.grid_size, grid_h);
+      if (world.blocked(d.start)) rd.fail(v["start"], "'" + name + ".start' " + cell_text(d.start) + " is an obstacle");
       if (!starts.insert(d.start.j * sc.grid_size + d.start.i).second) {
         rd.fail(v["start"], "two vehicles start on cell [" + std::to_string(d.start.i) + ", " +
                                 std::to_string(d.start.j) + "]");
@@ -226,7 +334,12 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
         if (!t.IsSequence()) rd.fail(t, "'" + name + ".targets' must be a list of cells");
         d.random_targets = false;
         for (std::size_t m = 0; m < t.size(); ++m) {
-          d.targets.push_back(rd.cell(t[m], name + ".targets[" + std::to_string(m) + "]", sc.grid_size));
+          d.targets.push_back(rd.cell(t[m], name + ".targets[" + std::to_string(m) + "]", sc.grid_size, grid_h));
+          const Cell tc = d.targets.back();
+          if (world.blocked(tc)) rd.fail(t[m], "target " + cell_text(tc) + " is an obstacle");
+          if (comp[world.index(tc)] != comp[world.index(d.start)]) {
+            rd.fail(t[m], "target " + cell_text(tc) + " cannot be reached from the start " + cell_text(d.start));
+          }
         }
       }
       sc.vehicles.push_back(d);
@@ -238,7 +351,11 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
     if (n < 1) rd.fail(veh["count"], "'vehicles.count' must be at least 1");
     if (n > cells) {
       rd.fail(veh["count"], "'vehicles.count' = " + std::to_string(n) + " is more than the " + std::to_string(cells) +
-                                " cells of the grid");
+                                " free cells of the grid");
+    }
+    if (sc.starts == StartCells::Homes && n > static_cast<long>(sc.homes.size())) {
+      rd.fail(veh["count"], "'vehicles.count' = " + std::to_string(n) + " is more than the " +
+                                std::to_string(sc.homes.size()) + " home cells of the map ('missions.starts: homes')");
     }
     sc.vehicle_count = static_cast<int>(n);
   }
@@ -259,7 +376,18 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
   // limits
   if (const YAML::Node lim = root["limits"]) {
     rd.require_map(lim, "limits");
-    rd.check_keys(lim, {"v_max", "u_max", "omega_max", "alpha_max"}, "'limits'");
+    rd.check_keys(lim, {"v_max", "u_max", "omega_max", "alpha_max", "accel"}, "'limits'");
+    if (lim["accel"]) {
+      if (!is_infinity(lim["accel"])) {
+        rd.fail(lim["accel"], "'limits.accel' only takes 'inf' (unit-time mode); set finite limits with u_max and alpha_max");
+      }
+      if (lim["u_max"] || lim["alpha_max"]) {
+        rd.fail(lim["accel"], "'limits.accel: inf' cannot be combined with 'u_max' or 'alpha_max'");
+      }
+      sc.limits.unit_time = true;
+      sc.limits.u_max = std::numeric_limits<double>::infinity();
+      sc.limits.alpha_max = std::numeric_limits<double>::infinity();
+    }
     if (lim["v_max"]) sc.limits.v_max = rd.positive(lim["v_max"], "limits.v_max");
     if (lim["u_max"]) sc.limits.u_max = rd.positive(lim["u_max"], "limits.u_max");
     if (lim["omega_max"]) sc.limits.omega_max = rd.positive(lim["omega_max"], "limits.omega_max");
@@ -326,13 +454,92 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
     sc.duration = rd.positive(root["duration"], "duration");
     if (sc.duration > 1e7) rd.fail(root["duration"], "'duration' is absurdly long (more than 1e7 s)");
   }
+  if (const YAML::Node f = root["faults"]) {
+    rd.require_map(f, "faults");
+    rd.check_keys(f, {"failures", "random_failures", "inactive_every", "hub_delay_rounds", "lost_grant", "lost_release"},
+                  "'faults'");
+    FaultsDef& fd = sc.faults;
+    if (const YAML::Node list = f["failures"]) {
+      if (!list.IsSequence()) rd.fail(list, "'faults.failures' must be a list of {vehicle, at, duration}");
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const YAML::Node e = list[k];
+        const std::string name = "faults.failures[" + std::to_string(k) + "]";
+        rd.require_map(e, name);
+        rd.check_keys(e, {"vehicle", "at", "duration"}, "'" + name + "'");
+        if (!e["vehicle"] || !e["at"] || !e["duration"]) rd.fail(e, "'" + name + "' needs vehicle, at and duration");
+        FailureDef d;
+        d.vehicle = static_cast<int>(rd.integer(e["vehicle"], name + ".vehicle", 0, sc.vehicle_count - 1));
+        d.at = rd.number(e["at"], name + ".at");
+        if (d.at < 0) rd.fail(e["at"], "'" + name + ".at' must not be negative");
+        d.duration = rd.number(e["duration"], name + ".duration", true);
+        if (!(d.duration > 0)) rd.fail(e["duration"], "'" + name + ".duration' must be positive (.inf = permanent)");
+        fd.failures.push_back(d);
+      }
+    }
+    if (const YAML::Node rf = f["random_failures"]) {
+      rd.require_map(rf, "faults.random_failures");
+      rd.check_keys(rf, {"rate", "duration"}, "'faults.random_failures'");
+      if (rf["rate"]) fd.random_rate = rd.number(rf["rate"], "faults.random_failures.rate");
+      if (fd.random_rate < 0 || fd.random_rate > 10) rd.fail(rf["rate"], "'faults.random_failures.rate' must be in [0, 10] per s");
+      if (rf["duration"]) fd.random_duration = rd.number(rf["duration"], "faults.random_failures.duration", true);
+      if (!(fd.random_duration > 0)) rd.fail(rf["duration"], "'faults.random_failures.duration' must be positive");
+    }
+    if (const YAML::Node ie = f["inactive_every"]) {
+      rd.require_map(ie, "faults.inactive_every");
+      rd.check_keys(ie, {"missions", "duration"}, "'faults.inactive_every'");
+      if (ie["missions"]) fd.every_missions = static_cast<int>(rd.integer(ie["missions"], "faults.inactive_every.missions", 0, 1000000));
+      if (ie["duration"]) fd.every_duration = rd.positive(ie["duration"], "faults.inactive_every.duration");
+    }
+    if (f["hub_delay_rounds"]) fd.hub_delay_rounds = static_cast<int>(rd.integer(f["hub_delay_rounds"], "faults.hub_delay_rounds", 0, 1000));
+    for (const char* key : {"lost_grant", "lost_release"}) {
+      if (!f[key]) continue;
+      const double p = rd.number(f[key], std::string("faults.") + key);
+      if (p < 0 || p > 1) rd.fail(f[key], std::string("'faults.") + key + "' is a probability in [0, 1]");
+      (std::string(key) == "lost_grant" ? fd.lost_grant : fd.lost_release) = p;
+    }
+  }
+  if (const YAML::Node mo = root["monitor"]) {
+    rd.require_map(mo, "monitor");
+    rd.check_keys(mo, {"stall_after"}, "'monitor'");
+    if (mo["stall_after"]) sc.monitor.stall_after = rd.positive(mo["stall_after"], "monitor.stall_after");
+  }
   if (const YAML::Node out = root["outputs"]) {
     rd.require_map(out, "outputs");
     rd.check_keys(out, {"json"}, "'outputs'");
     if (out["json"]) sc.json_out = rd.string(out["json"], "outputs.json");
   }
 
-  // Explicit targets on a bounded grid must be free cells etc. (obstacles come with maps).
+  // Random targets and starts must all lie in one connected part of the floor, or some mission cannot be done.
+  {
+    std::vector<int> need;
+    bool random_targets = sc.vehicles.empty();
+    for (const VehicleDef& d : sc.vehicles) {
+      if (!d.random_targets) continue;
+      random_targets = true;
+      need.push_back(world.index(d.start));
+    }
+    if (random_targets) {
+      if (sc.targets == TargetCells::Endpoints) {
+        need.insert(need.end(), sc.endpoints.begin(), sc.endpoints.end());
+      } else {
+        for (int c = 0; c < world.cells(); ++c)
+          if (comp[c] >= 0) need.push_back(c);
+      }
+      if (sc.targets == TargetCells::Free && cells < 2) rd.fail(map_node ? map_node : grid, "fewer than two free cells");
+    }
+    if (sc.vehicles.empty() && sc.starts == StartCells::Homes) need.insert(need.end(), sc.homes.begin(), sc.homes.end());
+    if (sc.vehicles.empty() && sc.starts == StartCells::Free) {
+      for (int c = 0; c < world.cells(); ++c)
+        if (comp[c] >= 0) need.push_back(c);
+    }
+    for (int c : need) {
+      if (comp[c] == comp[need.front()]) continue;
+      const YAML::Node where = map_node ? map_node : (grid ? grid : root);
+      rd.fail(where, "cell " + cell_text(world.cell(c)) + " cannot be reached from cell " +
+                         cell_text(world.cell(need.front())) +
+                         ": every random target and start must be reachable (obstacles cut the floor in parts)");
+    }
+  }
   return sc;
 }
 
@@ -343,7 +550,9 @@ ParamSet PlannerDef::effective(const std::string& which) const {
   return it == blocks.end() ? common : common.merged(it->second);
 }
 
-Grid Scenario::make_grid() const { return Grid(grid_size, wrap); }
+Grid Scenario::make_grid() const {
+  return Grid(grid_size, grid_height > 0 ? grid_height : grid_size, wrap, blocked);
+}
 
 Override parse_override(const std::string& text) {
   const auto eq = text.find('=');

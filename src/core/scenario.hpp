@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "src/core/discrete.hpp"
+#include "src/core/faults_def.hpp"
 #include "src/core/grid.hpp"
 #include "src/core/limits.hpp"
 #include "src/core/param_set.hpp"
@@ -19,6 +20,18 @@ struct VehicleDef {
   Orient heading = Orient::H; ///< start orientation class
   std::vector<Cell> targets;  ///< targets visited in order, then the vehicle stays
   bool random_targets = true; ///< true when no `targets` key was given: uniform random targets forever
+};
+
+/// Where missions' targets are drawn from (`missions.targets`).
+enum class TargetCells : std::uint8_t {
+  Free,       ///< uniform over free cells
+  Endpoints,  ///< uniform over the map's endpoint cells
+};
+
+/// Where random starts are drawn from (`missions.starts`).
+enum class StartCells : std::uint8_t {
+  Free,   ///< distinct uniform free cells
+  Homes,  ///< distinct uniform home cells of the map
 };
 
 /// Which planner to use and its parameters.
@@ -35,8 +48,15 @@ struct PlannerDef {
 /// The whole scenario (constant during a run).
 struct Scenario {
   std::string file = "<inline>";     ///< where it was read from
-  int grid_size = 20;                ///< L, cells
+  int grid_size = 20;                ///< L, cells (the width of a map)
+  int grid_height = 0;               ///< rows of a rectangular map, cells (0 = square, grid_size)
   bool wrap = true;                  ///< torus when true
+  std::vector<std::uint8_t> blocked; ///< obstacle flags per cell (j * width + i), empty = none
+  std::vector<int> endpoints;        ///< endpoint cells of the map (dense indices)
+  std::vector<int> homes;            ///< home cells of the map (dense indices)
+  std::string map_source;            ///< "file PATH", "warehouse" or "" (plain grid)
+  TargetCells targets = TargetCells::Free;  ///< missions.targets
+  StartCells starts = StartCells::Free;     ///< missions.starts
   int vehicle_count = 0;             ///< number of vehicles
   std::vector<VehicleDef> vehicles;  ///< explicit vehicles (empty: random starts)
   Footprint footprint;               ///< vehicle rectangle, cells
@@ -51,6 +71,8 @@ struct Scenario {
   std::uint64_t seed = 1;            ///< random seed
   double duration = 200.0;           ///< simulated time, s
   std::string json_out;              ///< outputs.json: where to write the run JSON ("" = none)
+  FaultsDef faults;                  ///< injected faults (`faults:`)
+  MonitorDef monitor;                ///< run monitor settings (`monitor:`)
 
   /// Builds the grid this scenario describes.
   Grid make_grid() const;

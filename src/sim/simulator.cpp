@@ -24,6 +24,7 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<Planner> planner,
       monitor_(grid_, scenario.footprint, scenario.limits, scenario.vehicle_count) {
   round_steps_ = std::max(1L, std::lround(sc_.hub_period / sc_.dt));
   w_.rng = Rng(sc_.seed);
+  w_.fault_rng = Rng(sc_.seed ^ 0x5EED0FFA17ull);
   const int n = sc_.vehicle_count;
   w_.states.resize(n);
   w_.vehicles.resize(n);
@@ -37,8 +38,12 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<Planner> planner,
   } else {
     // Distinct random start cells (partial Fisher-Yates over free cells), random orientation.
     std::vector<int> free;
-    for (int c = 0; c < grid_.cells(); ++c)
-      if (!grid_.blocked(grid_.cell(c))) free.push_back(c);
+    if (sc_.starts == StartCells::Homes) {
+      free = sc_.homes;  // missions.starts: homes
+    } else {
+      for (int c = 0; c < grid_.cells(); ++c)
+        if (!grid_.blocked(grid_.cell(c))) free.push_back(c);
+    }
     for (int v = 0; v < n; ++v) {
       const std::size_t k = v + w_.rng.below(free.size() - v);
       std::swap(free[v], free[k]);
@@ -52,6 +57,7 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<Planner> planner,
     const int c = grid_.index(grid_.cell_at(s.x, s.y));
     hub_.request(v, std::span<const int>(&c, 1));
     draw_target(v);
+    note_progress(v);
   }
   dyn_->reset(w_.states);
 }
@@ -65,6 +71,16 @@ void Simulator::draw_target(int v) {
     r.has_target = r.next_target < list.size();
     if (r.has_target) r.target = list[r.next_target++];
     return;
+  }
+  if (sc_.targets == TargetCells::Endpoints) {
+    // Uniform over the map's endpoint cells other than the current one.
+    for (;;) {
+      const Cell c = grid_.cell(sc_.endpoints[w_.rng.below(sc_.endpoints.size())]);
+      if (c == here) continue;
+      r.target = c;
+      r.has_target = true;
+      return;
+    }
   }
   // Uniform over free cells other than the current one.
   for (;;) {
@@ -86,20 +102,196 @@ void Simulator::hub_round() {
     occupant_cells_[v] = grid_.index(grid_.cell_at(s.x, s.y));
   }
   hub_.set_occupants(occupant_cells_);
+  update_faults();
+  // Planning phase (in the hub's order): congestion levels, fresh estimates of blocked vehicles, then planning.
+  if (opt_.congestion) update_congestion();
+  planning_.clear();
+  for (int v = 0; v < sc_.vehicle_count; ++v) {
+    if (wants_plan(v)) planning_.push_back(v);
+    else refresh_estimate(v);
+  }
+  // Iterative planning (paper Sec. 6): vehicles planning in the same round first plan and publish with the
+  // conflict costs scaled down, then again with the costs raised a step each round; the last round is binding.
+  const int rounds = planning_.size() >= 2 ? opt_.iterative_rounds : 1;
+  const double step = opt_.iterative_step > 0.0 ? opt_.iterative_step : (rounds > 1 ? 1.0 / (rounds - 1) : 1.0);
+  for (int k = 0; k + 1 < rounds; ++k)
+    for (int v : planning_) plan_vehicle(v, std::min(1.0, k * step), false);
+  // A vehicle reserves right after it has planned (paper Sec. 4.2: "The vehicles proceed to reserving space
+  // immediately after planning"), so the next planner in the order sees its new reservation. Calling
+  // reserve_vehicle twice in a round is harmless: the second call asks for the same cells.
+  for (int v : planning_) {
+    plan_vehicle(v, 1.0, true);
+    reserve_vehicle(v);
+  }
+  process_due_requests();
   for (int v = 0; v < sc_.vehicle_count; ++v)
-    if (wants_plan(v)) plan_vehicle(v);
-  for (int v = 0; v < sc_.vehicle_count; ++v) reserve_vehicle(v);
+    if (w_.vehicles[v].active) reserve_vehicle(v);
+  if (round_ % 10 == 0) update_stalls();
+  ++round_;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Faults: failed vehicles stop inside their reservation and fall silent; a late hub; lost messages.
+
+void Simulator::fail_vehicle(int v, double duration) {
+  VehicleRuntime& r = w_.vehicles[v];
+  if (!r.active) return;
+  r.active = false;
+  r.inactive_until = w_.time + duration;
+  ++r.failures;
+  ++w_.faults_injected;
+}
+
+void Simulator::update_faults() {
+  const FaultsDef& f = sc_.faults;
+  if (!f.any()) return;
+  for (const FailureDef& d : f.failures) {
+    // Scheduled failures fire in the round that contains their time.
+    if (d.at <= w_.time + 1e-9 && d.at > w_.time - sc_.hub_period + 1e-9) fail_vehicle(d.vehicle, d.duration);
+  }
+  const double p = f.random_rate * sc_.hub_period;
+  for (int v = 0; v < sc_.vehicle_count; ++v) {
+    VehicleRuntime& r = w_.vehicles[v];
+    if (!r.active && w_.time >= r.inactive_until - 1e-9) {
+      r.active = true;  // back: it resumes its leg from where it stopped
+      r.still_since = w_.time;
+      note_progress(v);
+    }
+    if (p > 0 && r.active && w_.fault_rng.uniform() < p) fail_vehicle(v, f.random_duration);
+  }
+}
+
+void Simulator::process_due_requests() {
+  if (pending_.empty()) return;
+  // Answer, in arrival order, every request whose delay is over.
+  std::size_t keep = 0;
+  for (std::size_t k = 0; k < pending_.size(); ++k) {
+    if (pending_[k].due_round <= round_) {
+      hub_.request(pending_[k].vehicle, pending_[k].cells);
+    } else {
+      pending_[keep++] = std::move(pending_[k]);
+    }
+  }
+  pending_.resize(keep);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Stall detector: groups of neighbouring vehicles that have not got closer to their targets for a while.
+
+void Simulator::note_progress(int v) {
+  VehicleRuntime& r = w_.vehicles[v];
+  const VehicleState& s = w_.states[v];
+  r.best_distance = r.has_target ? grid_.manhattan(grid_.cell_at(s.x, s.y), r.target) : 0;
+  r.last_progress = w_.time;
+}
+
+void Simulator::update_stalls() {
+  const double after = sc_.monitor.stall_after;
+  const int n = sc_.vehicle_count;
+  auto stalled = [&](int v) {
+    const VehicleRuntime& r = w_.vehicles[v];
+    return r.active && r.has_target && w_.time - r.last_progress >= after;
+  };
+  for (int v = 0; v < n; ++v) {
+    VehicleRuntime& r = w_.vehicles[v];
+    const VehicleState& s = w_.states[v];
+    if (!r.active || !r.has_target) {
+      r.last_progress = w_.time;
+    } else {
+      const int d = grid_.manhattan(grid_.cell_at(s.x, s.y), r.target);
+      if (d < r.best_distance) {
+        r.best_distance = d;
+        r.last_progress = w_.time;
+      }
+    }
+    if (r.stall_event >= 0 && !stalled(v)) {
+      StallEvent& e = w_.stalls[r.stall_event];
+      if (--e.open == 0) e.cleared_s = w_.time;
+      r.stall_event = -1;
+    }
+  }
+  // New stalled vehicles join the event of a stalled neighbour, or open a new one with their stalled neighbours.
+  std::vector<int> group;
+  for (int v = 0; v < n; ++v) {
+    if (!stalled(v) || w_.vehicles[v].stall_event >= 0) continue;
+    group.assign(1, v);
+    int event = -1;
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      const VehicleState& s = w_.states[group[k]];
+      const Cell c = grid_.cell_at(s.x, s.y);
+      for (Dir d : {Dir::N, Dir::S, Dir::E, Dir::W}) {
+        Cell nb;
+        if (!grid_.neighbor(c, d, nb)) continue;
+        const int u = hub_.occupant(grid_.index(nb));
+        if (u < 0 || !stalled(u)) continue;
+        if (w_.vehicles[u].stall_event >= 0) {
+          event = w_.vehicles[u].stall_event;
+          continue;
+        }
+        if (std::find(group.begin(), group.end(), u) == group.end()) group.push_back(u);
+      }
+    }
+    if (event < 0) {
+      if (w_.stalls.size() >= 10000) return;  // bound the report
+      event = static_cast<int>(w_.stalls.size());
+      w_.stalls.push_back({w_.time, -1.0, {}, {}, 0});
+    }
+    StallEvent& e = w_.stalls[event];
+    for (int u : group) {
+      const VehicleState& s = w_.states[u];
+      e.vehicles.push_back(u);
+      e.cells.push_back(grid_.cell_at(s.x, s.y));
+      ++e.open;
+      w_.vehicles[u].stall_event = event;
+    }
+  }
 }
 
 bool Simulator::wants_plan(int v) const {
   const VehicleRuntime& r = w_.vehicles[v];
-  if (!r.has_target || w_.time < r.next_plan_at) return false;
+  if (!r.active || !r.has_target || w_.time < r.next_plan_at) return false;
   if (r.mode == Mode::Idle) return true;
   // Stalled: in a leg, at rest, not moved for t-hat.
   return r.mode == Mode::Moving && w_.states[v].v == 0.0 && w_.time - r.still_since >= opt_.replan_after - 1e-9;
 }
 
-void Simulator::plan_vehicle(int v) {
+void Simulator::update_congestion() {
+  // dc/dt = (-c + c_max * c_in) / tau per cell, c_in = 1 while a stopped vehicle is in the cell; integrated
+  // exactly over one hub period with c_in held constant.
+  const double decay = std::exp(-sc_.hub_period / opt_.congestion_tau);
+  stopped_in_.assign(grid_.cells(), 0);
+  const double rest = dyn_->rest_tol();
+  for (int v = 0; v < sc_.vehicle_count; ++v)
+    if (std::abs(w_.states[v].v) <= rest) stopped_in_[occupant_cells_[v]] = 1;
+  std::span<double> c = hub_.congestion_mut();
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double target = stopped_in_[k] ? opt_.congestion_c_max : 0.0;
+    c[k] = target + (c[k] - target) * decay;
+  }
+}
+
+void Simulator::refresh_estimate(int v) {
+  // A vehicle held up by the reservations (at rest inside a leg) falls behind its published times, and planners
+  // that predict encounters (AHA) would no longer see it. Re-publish the rest of its trajectory timed from now
+  // whenever it is more than kLate behind. The executed trajectory (r.traj) is untouched.
+  constexpr double kLate = 0.5;  // s
+  if (pub_offset_.size() != w_.vehicles.size()) pub_offset_.assign(w_.vehicles.size(), 0);
+  const VehicleRuntime& r = w_.vehicles[v];
+  if (r.mode != Mode::Moving || w_.states[v].v != 0.0 || r.leg.size() < 2) return;
+  const int n = static_cast<int>(r.leg.size()) - 1;
+  const int m = std::clamp(static_cast<int>(std::lround(n - along_to_w(v))), 0, n);
+  const std::size_t k = r.k + m;
+  const Trajectory& pub = hub_.trajectory(v);
+  if (k + 1 >= r.traj.steps.size() || k < pub_offset_[v] || k - pub_offset_[v] >= pub.steps.size()) return;
+  if (w_.time - pub.steps[k - pub_offset_[v]].t <= kLate) return;
+  Trajectory tail;
+  tail.steps.assign(r.traj.steps.begin() + static_cast<std::ptrdiff_t>(k), r.traj.steps.end());
+  retime(tail, w_.time, sc_.limits);
+  hub_.publish(v, std::move(tail));
+  pub_offset_[v] = k;
+}
+
+void Simulator::plan_vehicle(int v, double cost_scale, bool commit) {
   VehicleRuntime& r = w_.vehicles[v];
   const VehicleState& s = w_.states[v];
   PlanRequest req;
@@ -109,11 +301,22 @@ void Simulator::plan_vehicle(int v) {
   req.now = w_.time;
   req.state = s;
   req.limits = sc_.limits;
+  req.cost_scale = cost_scale;
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res = planner_->plan(req, hub_);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   plan_time_total_us_ += us;
   plan_time_max_us_ = std::max(plan_time_max_us_, us);
+  if (!commit) {
+    // An early round of iterative planning: publish so that the others see it, execute nothing yet.
+    if (res.found && !res.trajectory.steps.empty()) {
+      ++r.plans;
+      hub_.publish(v, std::move(res.trajectory));
+    } else {
+      ++r.failed_plans;
+    }
+    return;
+  }
   if (!res.found || res.trajectory.steps.empty()) {
     // No path within the search bound: wait where we are and retry later.
     ++r.failed_plans;
@@ -127,6 +330,8 @@ void Simulator::plan_vehicle(int v) {
   }
   ++r.plans;
   hub_.publish(v, res.trajectory);
+  if (pub_offset_.size() != w_.vehicles.size()) pub_offset_.assign(w_.vehicles.size(), 0);
+  pub_offset_[v] = 0;
   r.traj = std::move(res.trajectory);
   r.k = 0;
   r.still_since = w_.time;
@@ -172,6 +377,9 @@ void Simulator::finish_trajectory(int v) {
     ++r.missions;
     r.last_arrival = w_.time;
     draw_target(v);
+    note_progress(v);
+    const int every = sc_.faults.every_missions;
+    if (every > 0 && r.missions % every == 0) fail_vehicle(v, sc_.faults.every_duration);
   }
   r.next_plan_at = w_.time;
 }
@@ -199,14 +407,34 @@ void Simulator::reserve_vehicle(int v) {
     const double lookahead = lim.v_max * lim.v_max / (2.0 * lim.u_max) + 2.0 * sc_.hub_period * lim.v_max + 0.5;
     const double gd = std::min(lookahead, std::max(to_w, 0.0));  // |q - g|
     const int g_cell = std::clamp(static_cast<int>(std::floor(progress + gd + 0.5)), 0, n);
+    const FaultsDef& f = sc_.faults;
+    bool reply_lost = false;
     if (!hub_.holds(v, r.leg[g_cell])) {
       const int want = std::min(n, m + static_cast<int>(std::ceil(gd - 1e-9)));
-      if (want > m) hub_.request(v, std::span<const int>(r.leg.data() + m + 1, want - m));
+      if (want > m) {
+        const std::span<const int> cells(r.leg.data() + m + 1, want - m);
+        if (f.hub_delay_rounds > 0) {
+          pending_.push_back({round_ + f.hub_delay_rounds, v, {cells.begin(), cells.end()}});
+          ++w_.faults_injected;
+        } else {
+          hub_.request(v, cells);
+        }
+        if (f.lost_grant > 0 && w_.fault_rng.uniform() < f.lost_grant) {
+          reply_lost = true;  // the hub granted, but the vehicle never hears of it this round
+          ++w_.faults_injected;
+        }
+      }
     }
-    int aim = m;
-    while (aim < n && hub_.holds(v, r.leg[aim + 1])) ++aim;
-    r.aim = std::max(aim, r.aim);
+    if (!reply_lost) {
+      int aim = m;
+      while (aim < n && hub_.holds(v, r.leg[aim + 1])) ++aim;
+      r.aim = std::max(aim, r.aim);
+    }
     for (int k = m; k <= r.aim; ++k) keep_.push_back(r.leg[k]);
+  }
+  if (sc_.faults.lost_release > 0 && w_.fault_rng.uniform() < sc_.faults.lost_release) {
+    ++w_.faults_injected;  // the release message is lost: the hub keeps the cells until the next round
+    return;
   }
   hub_.release_except(v, keep_);
 }
@@ -251,6 +479,9 @@ void Simulator::advance_executors(const std::vector<VehicleState>& before) {
     const VehicleState& s = w_.states[v];
     const double moved = std::abs(grid_.delta(before[v].x, s.x)) + std::abs(grid_.delta(before[v].y, s.y));
     r.odometer += moved;
+    if (!r.active) continue;  // a failed vehicle's executive is frozen: it only comes to rest
+    r.active_time += sc_.dt;
+    r.active_distance += moved;
     // Chain segments that end this step (a turn may start right after a leg ends).
     for (int guard = 0; guard < 4; ++guard) {
       bool done = false;
@@ -289,7 +520,8 @@ void Simulator::step() {
   advance_executors(before_);
   const std::string first = monitor_.check(hub_, w_.states, w_.time, safety_);
   safety_.vehicle_contacts = dyn_->vehicle_contacts();
-  if (strict_ && (!first.empty() || safety_.vehicle_contacts > 0)) {
+  safety_.obstacle_contacts = dyn_->obstacle_contacts();
+  if (strict_ && (!first.empty() || safety_.vehicle_contacts > 0 || safety_.obstacle_contacts > 0)) {
     throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"
                                     : first);
   }
@@ -307,21 +539,26 @@ RunSummary Simulator::summary() const {
   RunSummary s;
   s.sim_time_s = w_.time;
   double dist = 0.0;
+  double active_time = 0.0;
   for (const VehicleRuntime& r : w_.vehicles) {
-    dist += r.odometer;
+    dist += r.active_distance;
+    active_time += r.active_time;
     s.missions_completed += r.missions;
     s.plans += r.plans;
     s.failed_plans += r.failed_plans;
   }
   const int n = static_cast<int>(w_.vehicles.size());
   if (w_.time > 0 && n > 0) {
-    s.avg_speed = dist / n / w_.time;
+    s.avg_speed = active_time > 0 ? dist / active_time : 0.0;  // over working vehicles only
     s.throughput = s.missions_completed / w_.time;
   }
   const long calls = s.plans + s.failed_plans;
   s.plan_time_mean_us = calls ? plan_time_total_us_ / calls : 0.0;
   s.plan_time_max_us = plan_time_max_us_;
   s.safety = safety_;
+  s.faults_injected = w_.faults_injected;
+  s.stall_events = static_cast<long>(w_.stalls.size());
+  for (const StallEvent& e : w_.stalls) s.stalls_open += e.cleared_s < 0 ? 1 : 0;
   return s;
 }
 

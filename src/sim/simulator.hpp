@@ -1,6 +1,7 @@
 #pragma once
 /// \file The simulator loop: one step() = hub round (every h) -> planners -> reservations -> controllers
 /// -> dynamics -> executors -> safety monitor -> metrics.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -35,6 +36,9 @@ struct RunSummary {
   double plan_time_mean_us = 0;  ///< mean wall time of one plan() call, microseconds
   double plan_time_max_us = 0;   ///< longest plan() call, microseconds
   SafetyCounts safety;           ///< invariant violations and contacts
+  long faults_injected = 0;      ///< failures, delayed grants and lost messages injected
+  long stall_events = 0;         ///< stall events detected
+  long stalls_open = 0;          ///< stall events not cleared at the end
 };
 
 /// Runs one scenario: owns the grid, the hub, the world state, the planner and the dynamics backend.
@@ -70,7 +74,9 @@ class Simulator {
 
  private:
   void hub_round();
-  void plan_vehicle(int v);
+  void plan_vehicle(int v, double cost_scale, bool commit);
+  void update_congestion();
+  void refresh_estimate(int v);
   void reserve_vehicle(int v);
   void start_segment(int v);
   void finish_trajectory(int v);
@@ -78,6 +84,11 @@ class Simulator {
   void controllers();
   void advance_executors(const std::vector<VehicleState>& before);
   bool wants_plan(int v) const;
+  void update_faults();
+  void fail_vehicle(int v, double duration);
+  void process_due_requests();
+  void update_stalls();
+  void note_progress(int v);
   double along_to_w(int v) const;
 
   Scenario sc_;
@@ -94,6 +105,16 @@ class Simulator {
   std::vector<int> scratch_cells_;
   std::vector<int> keep_;
   std::vector<int> occupant_cells_;
+  std::vector<int> planning_;  // vehicles that plan in the current hub round
+  std::vector<std::uint8_t> stopped_in_;  // per cell: a stopped vehicle is in it (congestion input)
+  std::vector<std::size_t> pub_offset_;  // per vehicle: steps of traj cut off in its published copy
+  struct PendingRequest {
+    long due_round;
+    int vehicle;
+    std::vector<int> cells;
+  };
+  std::vector<PendingRequest> pending_;  // requests the late hub has not answered yet
+  long round_ = 0;
   long round_steps_ = 10;
   bool strict_ = false;
   double plan_time_total_us_ = 0.0;

@@ -38,6 +38,23 @@ struct VehicleRuntime {
   long plans = 0;               ///< successful plan() calls
   long failed_plans = 0;        ///< plan() calls that found no path
   double last_arrival = -1.0;   ///< time the last mission was completed, s (-1: none yet)
+  bool active = true;           ///< false while failed: no hub traffic, stops inside its reservation
+  double inactive_until = 0.0;  ///< while failed: time it comes back, s (infinity = never)
+  long failures = 0;            ///< times this vehicle failed
+  double active_time = 0.0;     ///< time spent active, s
+  double active_distance = 0.0; ///< distance travelled while active, cells
+  int best_distance = 0;        ///< stall detector: closest Manhattan distance to the target so far, cells
+  double last_progress = 0.0;   ///< stall detector: last time it got closer to its target (or was inactive), s
+  int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1
+};
+
+/// A group of vehicles that made no progress for `monitor.stall_after` seconds.
+struct StallEvent {
+  double detected_s = 0.0;       ///< when the group was first seen stalled, s
+  double cleared_s = -1.0;       ///< when the last of them made progress again, s (-1: still stalled)
+  std::vector<int> vehicles;     ///< every vehicle that was part of the group
+  std::vector<Cell> cells;       ///< their cells when they joined
+  int open = 0;                  ///< members still stalled
 };
 
 /// Everything that changes during a run.
@@ -47,6 +64,9 @@ struct WorldState {
   std::vector<VehicleState> states;      ///< continuous states (contiguous for the dynamics backend)
   std::vector<VehicleRuntime> vehicles;  ///< executive states
   Rng rng;                               ///< mission draws
+  Rng fault_rng{0};                      ///< fault draws (separate stream)
+  std::vector<StallEvent> stalls;        ///< stall events so far
+  long faults_injected = 0;              ///< failures + delayed grants + lost messages injected
 };
 
 }  // namespace hw

@@ -130,7 +130,7 @@ TEST(Scenario, NonPositiveAndAbsurdSizes) {
 }
 
 TEST(Scenario, MoreVehiclesThanCells) {
-  expect_error("grid: {size: 10}\nvehicles: {count: 101}\n", 2, 19, "more than the 100 cells");
+  expect_error("grid: {size: 10}\nvehicles: {count: 101}\n", 2, 19, "more than the 100 free cells");
   expect_error("grid: {size: 10}\nvehicles: {count: 1000000000}\n", 2, 19, "more than");
 }
 

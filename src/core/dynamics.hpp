@@ -21,6 +21,8 @@ class Dynamics {
   virtual void step(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states) = 0;
   /// Cumulative count of vehicle-vehicle contacts that began (0 for backends without contacts).
   virtual long vehicle_contacts() const { return 0; }
+  /// Cumulative count of vehicle-obstacle (shelf, wall) contacts that began (0 for backends without contacts).
+  virtual long obstacle_contacts() const { return 0; }
   /// Position tolerance for "arrived at the target", cells.
   virtual double arrive_tol() const { return 1e-9; }
   /// Speed tolerance for "at rest", cells/s (and rad/s for rotation).

@@ -42,26 +42,39 @@ constexpr Dir opposite(Dir d) {
 /// True for E and W (travel along x).
 constexpr bool is_horizontal(Dir d) { return d == Dir::E || d == Dir::W; }
 
-/// Immutable L x L grid; cell (i, j) has centre (i + 1/2, j + 1/2).
+/// Immutable L x L grid (or W x H when bounded); cell (i, j) has centre (i + 1/2, j + 1/2).
 class Grid {
  public:
   /// A grid of side `size` cells; `wrap` makes it a torus; `blocked` (size*size, row-major j*size+i) marks obstacles.
   explicit Grid(int size = 1, bool wrap = true, std::vector<std::uint8_t> blocked = {});
+  /// A bounded (or, if square, optionally wrapping) grid of `width` x `height` cells; `blocked` is row-major
+  /// j*width+i. A torus must be square (throws std::invalid_argument otherwise).
+  Grid(int width, int height, bool wrap, std::vector<std::uint8_t> blocked);
 
-  /// Side length L, cells.
+  /// Side length L, cells (the width on a rectangular bounded grid: use width()/height() there).
   int size() const { return size_; }
-  /// Number of cells M = L^2.
-  int cells() const { return size_ * size_; }
+  /// Number of columns (cells along x).
+  int width() const { return size_; }
+  /// Number of rows (cells along y).
+  int height() const { return height_; }
+  /// Number of cells M = width * height (L^2 on a square grid).
+  int cells() const { return size_ * height_; }
   /// True on a torus.
   bool wrap() const { return wrap_; }
-  /// Dense index of a cell, j * L + i (cell must be inside).
+  /// Dense index of a cell, j * width + i (cell must be inside).
   int index(Cell c) const { return c.j * size_ + c.i; }
   /// Cell of a dense index.
   Cell cell(int index) const { return {index % size_, index / size_}; }
   /// True if the cell is on the grid (before wrapping).
-  bool inside(Cell c) const { return c.i >= 0 && c.j >= 0 && c.i < size_ && c.j < size_; }
+  bool inside(Cell c) const { return c.i >= 0 && c.j >= 0 && c.i < size_ && c.j < height_; }
   /// True if the cell is an obstacle.
   bool blocked(Cell c) const { return !blocked_.empty() && blocked_[index(c)] != 0; }
+  /// True if any cell is an obstacle.
+  bool has_obstacles() const { return has_obstacles_; }
+  /// Number of cells that are not obstacles.
+  int free_cells() const { return free_cells_; }
+  /// Identity of the grid's contents: unique per constructed grid, shared by its copies (caches key on it).
+  std::uint64_t id() const { return id_; }
   /// Neighbour one step in direction d; false if it falls off a bounded grid or is blocked.
   bool neighbor(Cell c, Dir d, Cell& out) const;
   /// Cell reached by adding (di, dj), wrapped on a torus (unchecked on bounded grids).
@@ -81,9 +94,13 @@ class Grid {
   int manhattan(Cell a, Cell b) const;
 
  private:
-  int size_;
+  int size_;  // width, cells
+  int height_ = 1;
   bool wrap_;
   std::vector<std::uint8_t> blocked_;
+  bool has_obstacles_ = false;
+  int free_cells_ = 1;
+  std::uint64_t id_ = 0;
 };
 
 }  // namespace hw

@@ -11,6 +11,7 @@ struct Limits {
   double u_max = 1.0;                         ///< linear acceleration limit u-bar, cells/s^2
   double omega_max = 2.0 * std::numbers::pi;  ///< rotational speed limit omega-bar, rad/s
   double alpha_max = 2.0 * std::numbers::pi;  ///< rotational acceleration limit alpha-bar, rad/s^2
+  bool unit_time = false;  ///< limits.accel: inf: moves at v-bar from rest, 1/v-bar a cell, every 90-degree turn 1 s
 };
 
 /// Rectangle of a vehicle: length along its heading, width across it.

@@ -1,6 +1,7 @@
 #include "src/core/trajectory.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "src/core/bang_bang.hpp"
@@ -8,6 +9,7 @@
 namespace hw {
 
 double turn_time(const Limits& lim) {
+  if (lim.unit_time) return 1.0;  // unit-time mode: every 90-degree turn takes one time unit
   return rest_to_rest_time(0.5 * std::numbers::pi, Axis1D{lim.omega_max, lim.alpha_max});
 }
 
@@ -16,7 +18,7 @@ bool ends_leg(const Trajectory& tr, std::size_t k) {
 }
 
 void retime(Trajectory& tr, double t0, const Limits& lim) {
-  const Axis1D lin{lim.v_max, lim.u_max};
+  const Axis1D lin{lim.v_max, lim.unit_time ? std::numeric_limits<double>::infinity() : lim.u_max};
   const double t_turn = turn_time(lim);
   double t = t0;
   std::size_t k = 0;

@@ -16,8 +16,11 @@ struct SafetyCounts {
   long footprint_outside = 0;     ///< I2: vehicle-steps with part of the footprint outside own cells
   long cannot_stop = 0;           ///< I3: vehicle-steps whose full-braking stop pose leaves own cells
   long vehicle_contacts = 0;      ///< contacts between rigid bodies (Box2D backend)
+  long obstacle_contacts = 0;     ///< contacts of vehicles with static obstacle bodies (Box2D backend, bounded maps)
   /// Sum of all invariant violations and contacts.
-  long total() const { return reservation_overlaps + footprint_outside + cannot_stop + vehicle_contacts; }
+  long total() const {
+    return reservation_overlaps + footprint_outside + cannot_stop + vehicle_contacts + obstacle_contacts;
+  }
 };
 
 /// Checks I1-I3 from the hub's reservation lists and the vehicles' poses (not from the hub's owner map).

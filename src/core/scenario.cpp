@@ -38,7 +38,15 @@ class Reader {
     if (!n.IsMap()) fail(n, "'" + what + "' must be a map");
   }
 
+  void check_unique(const YAML::Node& map, const std::string& where) const {
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!seen.insert(it->first.Scalar()).second) fail(it->first, "duplicate key '" + it->first.Scalar() + "' in " + where);
+    }
+  }
+
   void check_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& where) const {
+    check_unique(map, where);
     for (auto it = map.begin(); it != map.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (!known.count(k)) {
@@ -104,6 +112,7 @@ class Reader {
 
   /// Flattens a map of numbers/booleans (nested maps become dotted keys) into a ParamSet.
   void params(const YAML::Node& map, const std::string& prefix, ParamSet& out, const std::set<std::string>& skip) const {
+    check_unique(map, prefix.empty() ? "a parameter block" : "'" + prefix + "'");
     for (auto it = map.begin(); it != map.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (prefix.empty() && skip.count(k)) continue;

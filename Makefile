@@ -6,7 +6,10 @@ PACKAGES := cmake g++ make pkg-config libbox2d-dev libosmesa6-dev libstb-dev lib
   libgtest-dev libgmock-dev ffmpeg libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox parallel
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: demo test deps build clean
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+FUZZ_SECONDS ?= 60
+
+.PHONY: demo test deps build clean sanitize fuzz soak
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -27,5 +30,27 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer build of everything, then the whole test suite.
+sanitize: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHIGHWAYS_SANITIZE=ON >/dev/null
+	@cmake --build build-asan -j $(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer on the scenario loader and override parser for FUZZ_SECONDS over the seed corpus in tests/fuzz/corpus.
+fuzz: deps
+	@missing=$$(for p in $(FUZZ_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; fi
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHIGHWAYS_FUZZ=ON >/dev/null
+	@cmake --build build-fuzz --target scenario_fuzz -j $(JOBS)
+	@mkdir -p build-fuzz/corpus build-fuzz/artifacts
+	./build-fuzz/tests/fuzz/scenario_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
+	  -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus tests/fuzz/corpus
+	@echo "fuzz: no crash in $(FUZZ_SECONDS) s; copy any file from build-fuzz/artifacts/ to tests/fuzz/regressions/"
+
+# One hour simulated at density 0.5 with Box2D, AHA and injected faults (scenarios/soak.yaml); not part of CI.
+soak: build
+	HIGHWAYS_SOAK=1 ./$(BUILD)/tests/sim_tests --gtest_filter='Soak.*'
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-asan build-fuzz out

@@ -25,6 +25,7 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   j["sim_time_s"] = s.sim_time_s;
   j["wall_time_s"] = wall_time_s;
   j["realtime_factor"] = wall_time_s > 0 ? s.sim_time_s / wall_time_s : 0.0;
+  j["physics_engine_s"] = sim.dynamics().engine_time_s();  // wall time inside b2World::Step (box2d), s
   j["avg_speed"] = s.avg_speed;
   j["missions_completed"] = s.missions_completed;
   j["throughput"] = s.throughput;
@@ -43,6 +44,12 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
                       {"cells", cells}});
   }
   j["stalls"] = stalls;
+  nlohmann::json timeline = nlohmann::json::array();
+  for (const TimelinePoint& p : sim.world().timeline) {
+    timeline.push_back({{"t", p.t}, {"missions", p.missions}, {"distance", p.distance}, {"active", p.active},
+                        {"violations", p.violations}});
+  }
+  j["timeline"] = timeline;
   j["stalls_open"] = s.stalls_open;
   j["safety"] = {{"reservation_overlaps", s.safety.reservation_overlaps},
                  {"footprint_outside", s.safety.footprint_outside},

@@ -31,7 +31,8 @@ struct FaultsDef {
 
 /// Settings of the run monitor (`monitor:`).
 struct MonitorDef {
-  double stall_after = 30.0;  ///< `monitor.stall_after`: a vehicle that has not got closer to its target for this long is stalled, s
+  double stall_after = 30.0;      ///< `monitor.stall_after`: a vehicle that has not got closer to its target for this long is stalled, s
+  double timeline_period = 10.0;  ///< `monitor.timeline_period`: spacing of the run JSON's timeline samples, s
 };
 
 }  // namespace hw

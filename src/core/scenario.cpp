@@ -509,8 +509,12 @@ Scenario parse_root(YAML::Node root, const std::string& file, std::vector<YAML::
   }
   if (const YAML::Node mo = root["monitor"]) {
     rd.require_map(mo, "monitor");
-    rd.check_keys(mo, {"stall_after"}, "'monitor'");
+    rd.check_keys(mo, {"stall_after", "timeline_period"}, "'monitor'");
     if (mo["stall_after"]) sc.monitor.stall_after = rd.positive(mo["stall_after"], "monitor.stall_after");
+    if (mo["timeline_period"]) {
+      sc.monitor.timeline_period = rd.positive(mo["timeline_period"], "monitor.timeline_period");
+      if (sc.monitor.timeline_period < 0.1) rd.fail(mo["timeline_period"], "'monitor.timeline_period' must be at least 0.1 s");
+    }
   }
   if (const YAML::Node out = root["outputs"]) {
     rd.require_map(out, "outputs");

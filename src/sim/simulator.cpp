@@ -520,6 +520,18 @@ void Simulator::step() {
   advance_executors(before_);
   const std::string first = monitor_.check(hub_, w_.states, w_.time, safety_);
   safety_.vehicle_contacts = dyn_->vehicle_contacts();
+  const long every = std::max(1L, std::lround(sc_.monitor.timeline_period / sc_.dt));
+  if (w_.step % every == 0) {
+    TimelinePoint p;
+    p.t = w_.time;
+    for (const VehicleRuntime& r : w_.vehicles) {
+      p.missions += r.missions;
+      p.distance += r.active_distance;
+      p.active += r.active ? 1 : 0;
+    }
+    p.violations = safety_.total();
+    w_.timeline.push_back(p);
+  }
   safety_.obstacle_contacts = dyn_->obstacle_contacts();
   if (strict_ && (!first.empty() || safety_.vehicle_contacts > 0 || safety_.obstacle_contacts > 0)) {
     throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"

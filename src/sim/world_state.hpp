@@ -57,6 +57,15 @@ struct StallEvent {
   int open = 0;                  ///< members still stalled
 };
 
+/// One sample of the run's timeline (every `monitor.timeline_period` seconds).
+struct TimelinePoint {
+  double t = 0.0;           ///< sample time, s
+  long missions = 0;        ///< missions completed so far by the fleet
+  double distance = 0.0;    ///< distance travelled so far by working vehicles, cells
+  int active = 0;           ///< vehicles active (not failed) at the sample
+  long violations = 0;      ///< safety violations and contacts so far
+};
+
 /// Everything that changes during a run.
 struct WorldState {
   double time = 0.0;                     ///< simulation time, s
@@ -66,6 +75,7 @@ struct WorldState {
   Rng rng;                               ///< mission draws
   Rng fault_rng{0};                      ///< fault draws (separate stream)
   std::vector<StallEvent> stalls;        ///< stall events so far
+  std::vector<TimelinePoint> timeline;   ///< samples every monitor.timeline_period
   long faults_injected = 0;              ///< failures + delayed grants + lost messages injected
 };
 

@@ -1,0 +1,2 @@
+grid: {size: 10
+vehicles: {count: 3}

@@ -1,0 +1,4 @@
+grid:
+  size: 10
+   wrap: true
+vehicles: {count: 3}

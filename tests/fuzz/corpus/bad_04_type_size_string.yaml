@@ -1,0 +1,2 @@
+grid: {size: ten}
+vehicles: {count: 3}

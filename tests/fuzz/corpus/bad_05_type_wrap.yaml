@@ -1,0 +1,2 @@
+grid: {size: 10, wrap: maybe}
+vehicles: {count: 3}

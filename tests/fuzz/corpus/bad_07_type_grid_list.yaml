@@ -1,0 +1,2 @@
+grid: [10, 10]
+vehicles: {count: 3}

@@ -1,0 +1,2 @@
+grid: {wrap: true}
+vehicles: {count: 3}

@@ -1,0 +1,2 @@
+grid: {size: -5}
+vehicles: {count: 3}

@@ -1,0 +1,2 @@
+grid: {size: 1000000}
+vehicles: {count: 3}

@@ -1,0 +1,2 @@
+grid: {size: 20}
+vehicles: {count: 1000000000}

@@ -1,0 +1,2 @@
+grid: {size: 4}
+vehicles: {count: 17}

@@ -1,0 +1,5 @@
+grid: {size: 10}
+vehicles:
+  list:
+    - {start: [1, 1]}
+    - {start: [1, 1]}

@@ -1,0 +1,4 @@
+grid: {size: 10}
+vehicles:
+  list:
+    - {start: [10, 0]}

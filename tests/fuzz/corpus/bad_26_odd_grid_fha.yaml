@@ -1,0 +1,3 @@
+grid: {size: 11}
+vehicles: {count: 3}
+planner: {name: fha}

@@ -1,0 +1,4 @@
+grid: {size: 10}
+vehicles: {count: 3}
+faults:
+  failures: [{vehicle: 7, at: 1, duration: 2}]

@@ -1,0 +1,6 @@
+# The default scenario: 20x20 torus, 100 vehicles (density 0.25), 200 s simulated.
+grid: {size: 20, wrap: true}
+vehicles: {count: 100}
+planner: {name: astar}
+seed: 1
+duration: 200

@@ -1,0 +1,273 @@
+#include "src/app/bench_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "physics/dynamics_factory.hpp"
+#include "planning/planner_factory.hpp"
+#include "src/app/bench_memory.hpp"
+#include "src/app/run_json.hpp"
+#include "src/app/setup.hpp"
+#include "src/app/sweep_plot.hpp"
+#include "src/app/sweep_results.hpp"
+#include "src/core/input_error.hpp"
+
+namespace hw {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kDefaultScenario =
+    "grid: {size: 50, wrap: true}\nvehicles: {count: 625}\nplanner: {name: astar}\nseed: 1\nduration: 200\n";
+
+struct BenchArgs {
+  std::string planners;
+  std::string dynamics;
+  std::string json;
+  std::string out;
+  std::string scenario;
+  int grid = 50;
+  long vehicles = 625;
+  double duration = 200;
+  long long seed = 1;
+  std::vector<std::string> sets;
+  std::string series_grids = "20,40,60,80,100,120,160,200";
+  double series_density = 0.25;
+  double series_duration = 20;
+  std::string series_planners;
+  std::string series_dynamics;
+  bool no_series = false;
+  bool no_table = false;
+  bool quiet = false;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string p; std::getline(ss, p, ',');) {
+    while (!p.empty() && p.front() == ' ') p.erase(p.begin());
+    while (!p.empty() && p.back() == ' ') p.pop_back();
+    if (!p.empty()) out.push_back(p);
+  }
+  return out;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto c = line.find(':');
+      if (c != std::string::npos) return line.substr(c + 2);
+    }
+  }
+  return "unknown";
+}
+
+Scenario bench_scenario(const BenchArgs& a, const std::vector<Override>& ov) {
+  std::vector<Override> all;
+  for (const auto& s : a.sets) all.push_back(parse_override(s));
+  all.insert(all.end(), ov.begin(), ov.end());
+  if (a.scenario.empty()) return parse_scenario(kDefaultScenario, "<bench default>", all);
+  return load_scenario(a.scenario, all);
+}
+
+/// One measured run in this thread: sim time, wall and CPU time, peak memory.
+nlohmann::json measure(const Scenario& sc) {
+  const double rss0 = rss_mib();
+  const bool reset = reset_peak_rss();
+  const double cpu0 = thread_cpu_s();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto sim = make_simulator(sc);
+  const auto t1 = std::chrono::steady_clock::now();
+  sim->run_until(sc.duration);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double cpu = thread_cpu_s() - cpu0;
+  const double wall = std::chrono::duration<double>(t2 - t1).count();
+  const nlohmann::json rj = run_json(*sim, wall);
+  nlohmann::json j;
+  j["planner"] = sc.planner.name;
+  j["dynamics"] = sc.dynamics;
+  j["grid"] = sc.grid_size;
+  j["vehicles"] = sc.vehicle_count;
+  j["density"] = sc.vehicle_count / double(sc.grid_size) / sc.grid_size;
+  j["sim_time_s"] = rj.at("sim_time_s");
+  j["setup_s"] = std::chrono::duration<double>(t1 - t0).count();
+  j["wall_time_s"] = wall;
+  j["cpu_time_s"] = cpu;
+  j["realtime_factor"] = wall > 0 ? rj.at("sim_time_s").get<double>() / wall : 0.0;
+  j["cpu_realtime_factor"] = cpu > 0 ? rj.at("sim_time_s").get<double>() / cpu : 0.0;
+  j["wall_per_vehicle_second_us"] =
+      1e6 * wall / std::max(1e-9, rj.at("sim_time_s").get<double>() * sc.vehicle_count);
+  j["rss_before_mib"] = rss0;
+  j["peak_rss_mib"] = reset ? nlohmann::json(peak_rss_mib()) : nlohmann::json(nullptr);
+  j["avg_speed"] = rj.at("avg_speed");
+  j["missions_completed"] = rj.at("missions_completed");
+  j["plan_time_mean_us"] = rj.at("plan_time_mean_us");
+  j["safety_violations"] = rj.at("safety").at("reservation_overlaps").get<long>() +
+                           rj.at("safety").at("footprint_outside").get<long>() +
+                           rj.at("safety").at("cannot_stop").get<long>();
+  return j;
+}
+
+std::string fixed(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+void log_row(const nlohmann::json& r, bool quiet) {
+  if (quiet) return;
+  std::fprintf(stderr, "bench %-7s %-6s %3dx%-3d %5d vehicles: %6.1f s simulated in %7.2f s wall (%7.1fx real time, CPU %7.1fx), peak %.0f MiB\n",
+               r["planner"].get<std::string>().c_str(), r["dynamics"].get<std::string>().c_str(), r["grid"].get<int>(),
+               r["grid"].get<int>(), r["vehicles"].get<int>(), r["sim_time_s"].get<double>(),
+               r["wall_time_s"].get<double>(), r["realtime_factor"].get<double>(), r["cpu_realtime_factor"].get<double>(),
+               r["peak_rss_mib"].is_null() ? 0.0 : r["peak_rss_mib"].get<double>());
+}
+
+int do_bench(const BenchArgs& a) {
+  std::vector<std::string> planners = split(a.planners), dyns = split(a.dynamics);
+  if (planners.empty()) planners = planner_names();
+  if (dyns.empty()) dyns = dynamics_names();
+  std::vector<std::string> splanners = a.series_planners.empty() ? planners : split(a.series_planners);
+  std::vector<std::string> sdyns = a.series_dynamics.empty() ? std::vector<std::string>{dyns.front()} : split(a.series_dynamics);
+  std::vector<int> grids;
+  for (const auto& g : split(a.series_grids)) {
+    try {
+      grids.push_back(std::stoi(g));
+    } catch (const std::exception&) {
+      throw InputError("--series-grids", 0, 0, "not a grid size: '" + g + "'");
+    }
+  }
+  // Validate every combination before measuring anything.
+  auto table_ov = [&](const std::string& p, const std::string& d) {
+    return std::vector<Override>{{"planner.name", p}, {"dynamics", d}, {"grid.size", std::to_string(a.grid)},
+                                 {"vehicles.count", std::to_string(a.vehicles)}, {"duration", fixed(a.duration, 6)},
+                                 {"seed", std::to_string(a.seed)}};
+  };
+  auto series_ov = [&](const std::string& p, const std::string& d, int L) {
+    const long n = std::max(1L, std::lround(a.series_density * L * L));
+    return std::vector<Override>{{"planner.name", p}, {"dynamics", d}, {"grid.size", std::to_string(L)},
+                                 {"vehicles.count", std::to_string(n)}, {"duration", fixed(a.series_duration, 6)},
+                                 {"seed", std::to_string(a.seed)}};
+  };
+  if (!a.no_table)
+    for (const auto& p : planners)
+      for (const auto& d : dyns) (void)make_simulator(bench_scenario(a, table_ov(p, d)));
+  if (!a.no_series)
+    for (const auto& p : splanners)
+      for (const auto& d : sdyns) (void)bench_scenario(a, series_ov(p, d, grids.empty() ? 20 : grids.front()));
+  std::string json_path = a.json, csv_path, png_path, md_path;
+  if (!a.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(a.out, ec);
+    if (ec) throw InputError("--out", 0, 0, "cannot create '" + a.out + "': " + ec.message());
+    if (json_path.empty()) json_path = (fs::path(a.out) / "bench.json").string();
+    csv_path = (fs::path(a.out) / "bench_series.csv").string();
+    png_path = (fs::path(a.out) / "bench_scaling.png").string();
+    md_path = (fs::path(a.out) / "table2.md").string();
+  }
+  if (!json_path.empty()) check_writable(json_path, "--json");
+
+  nlohmann::json out;
+  out["machine"] = {{"cpu", cpu_model()}, {"cores", std::thread::hardware_concurrency()}};
+  out["table2"] = nlohmann::json::array();
+  out["series"] = nlohmann::json::array();
+  if (!a.no_table) {
+    for (const auto& p : planners) {
+      for (const auto& d : dyns) {
+        const nlohmann::json r = measure(bench_scenario(a, table_ov(p, d)));
+        log_row(r, a.quiet);
+        out["table2"].push_back(r);
+      }
+    }
+  }
+  if (!a.no_series) {
+    for (const auto& p : splanners) {
+      for (const auto& d : sdyns) {
+        for (int L : grids) {
+          const nlohmann::json r = measure(bench_scenario(a, series_ov(p, d, L)));
+          log_row(r, a.quiet);
+          out["series"].push_back(r);
+        }
+      }
+    }
+  }
+  // Outputs.
+  if (!json_path.empty()) write_file_atomic(json_path, out.dump(2) + "\n");
+  std::ostringstream md;
+  md << "| planner | dynamics | grid | vehicles | simulated s | wall s | sim/wall | sim/CPU | peak RSS MiB | avg_speed |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : out["table2"]) {
+    md << "| " << r["planner"].get<std::string>() << " | " << r["dynamics"].get<std::string>() << " | "
+       << r["grid"].get<int>() << "x" << r["grid"].get<int>() << " | " << r["vehicles"].get<int>() << " | "
+       << fixed(r["sim_time_s"].get<double>(), 0) << " | " << fixed(r["wall_time_s"].get<double>(), 2) << " | **"
+       << fixed(r["realtime_factor"].get<double>(), 1) << "** | " << fixed(r["cpu_realtime_factor"].get<double>(), 1)
+       << " | " << (r["peak_rss_mib"].is_null() ? std::string("?") : fixed(r["peak_rss_mib"].get<double>(), 0)) << " | "
+       << fixed(r["avg_speed"].get<double>(), 3) << " |\n";
+  }
+  if (!md_path.empty()) write_file_atomic(md_path, md.str());
+  if (!out["table2"].empty()) std::printf("%s", md.str().c_str());
+  if (!csv_path.empty() && !out["series"].empty()) {
+    std::vector<RunRecord> recs;
+    int id = 0;
+    for (const auto& r : out["series"]) recs.push_back({++id, {}, r, ""});
+    Table t = results_table({}, recs);
+    write_file_atomic(csv_path, csv_text(t));
+    PlotDef def;
+    def.title = "highways bench: cost against fleet size (density " + fixed(a.series_density, 2) + ", " +
+                fixed(a.series_duration, 0) + " s simulated)";
+    def.xlabel = "vehicles (grid 20x20 ... at fixed density)";
+    def.ylabel = "wall time per simulated second, s";
+    def.logx = def.logy = true;
+    std::map<std::string, std::size_t> line_of;
+    for (const auto& r : out["series"]) {
+      const std::string name = r["planner"].get<std::string>() + (sdyns.size() > 1 ? " " + r["dynamics"].get<std::string>() : "");
+      if (!line_of.count(name)) {
+        line_of[name] = def.lines.size();
+        def.lines.push_back({name, {}, {}, {}, {}});
+      }
+      PlotLine& l = def.lines[line_of[name]];
+      l.x.push_back(r["vehicles"].get<double>());
+      l.y.push_back(r["wall_time_s"].get<double>() / std::max(1e-9, r["sim_time_s"].get<double>()));
+    }
+    std::string err;
+    if (!write_plot_png(def, png_path, err)) std::cerr << "highways: warning: no plot " << png_path << ": " << err << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Table 2 analogue: simulated/wall time per planner and backend; scaling series");
+  cmd->add_option("--planners", a->planners, "Comma-separated planners (default: all)");
+  cmd->add_option("--dynamics", a->dynamics, "Comma-separated backends (default: all)");
+  cmd->add_option("--json", a->json, "Write all measurements as JSON to FILE");
+  cmd->add_option("--out", a->out, "Directory for bench.json, table2.md, bench_series.csv, bench_scaling.png");
+  cmd->add_option("--scenario", a->scenario, "Base scenario (default: built-in 50x50 torus; planner blocks are used)");
+  cmd->add_option("--grid", a->grid, "Table: grid size L (default 50)")->check(CLI::Range(2, 4096));
+  cmd->add_option("--vehicles", a->vehicles, "Table: vehicles (default 625)")->check(CLI::Range(1L, 100000000L));
+  cmd->add_option("--duration", a->duration, "Table: simulated time, s (default 200)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", a->seed, "Random seed (default 1)");
+  cmd->add_option("--set", a->sets, "Override any scenario key (repeatable)");
+  cmd->add_option("--series-grids", a->series_grids, "Series: grid sizes (default 20,40,60,80,100,120,160,200)");
+  cmd->add_option("--series-density", a->series_density, "Series: vehicles per cell (default 0.25)")->check(CLI::Range(1e-6, 1.0));
+  cmd->add_option("--series-duration", a->series_duration, "Series: simulated time per run, s (default 20)")->check(CLI::PositiveNumber);
+  cmd->add_option("--series-planners", a->series_planners, "Series: planners (default: --planners)");
+  cmd->add_option("--series-dynamics", a->series_dynamics, "Series: backends (default: the first of --dynamics)");
+  cmd->add_flag("--no-series", a->no_series, "Skip the scaling series");
+  cmd->add_flag("--no-table", a->no_table, "Skip the Table 2 runs");
+  cmd->add_flag("--quiet", a->quiet, "No per-run lines on stderr");
+  cmd->callback([a, &exit_code] { exit_code = do_bench(*a); });
+}
+
+}  // namespace hw

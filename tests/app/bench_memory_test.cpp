@@ -1,0 +1,33 @@
+// Process memory and CPU figures used by `highways bench`.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+
+#include "src/app/bench_memory.hpp"
+
+namespace hw {
+
+TEST(BenchMemory, PeakFollowsATouchedAllocationAndCanBeReset) {
+  if (!reset_peak_rss()) GTEST_SKIP() << "/proc/self/clear_refs not writable";
+  const double before = peak_rss_mib();
+  EXPECT_GT(before, 0.0);
+  {
+    const std::size_t n = 64u << 20;  // 64 MiB, touched so it is resident
+    std::unique_ptr<char[]> big(new char[n]);
+    std::memset(big.get(), 1, n);
+    EXPECT_GT(peak_rss_mib(), before + 50.0);
+    EXPECT_GT(static_cast<unsigned char>(big[n - 1]), 0);
+  }
+  ASSERT_TRUE(reset_peak_rss());
+  EXPECT_LT(peak_rss_mib(), before + 50.0);  // the freed block is no longer resident
+}
+
+TEST(BenchMemory, ThreadCpuTimeAdvancesWithWork) {
+  const double t0 = thread_cpu_s();
+  volatile double x = 0;
+  for (int i = 0; i < 20000000; ++i) x = x + 1e-9 * i;
+  EXPECT_GT(thread_cpu_s(), t0);
+}
+
+}  // namespace hw

@@ -27,6 +27,8 @@ class Dynamics {
   virtual double arrive_tol() const { return 1e-9; }
   /// Speed tolerance for "at rest", cells/s (and rad/s for rotation).
   virtual double rest_tol() const { return 1e-9; }
+  /// Wall time spent inside the physics engine's own step (Box2D: b2World::Step) so far, s (0: not measured).
+  virtual double engine_time_s() const { return 0.0; }
 };
 
 /// Everything a backend needs to know about the world it simulates.

@@ -1,0 +1,111 @@
+#include "physics/box2d_contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+namespace hw {
+namespace {
+
+std::uint64_t index_of(b2Body* b) { return static_cast<std::uint64_t>(b->GetUserData().pointer); }
+
+}  // namespace
+
+Box2dContactMonitor::Box2dContactMonitor(const Grid& grid, double max_aabb_width)
+    : grid_(grid), reach_(max_aabb_width) {}
+
+std::uint64_t Box2dContactMonitor::key(std::uint64_t a, std::uint64_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+void Box2dContactMonitor::BeginContact(b2Contact* c) {
+  plane_.push_back(key(index_of(c->GetFixtureA()->GetBody()), index_of(c->GetFixtureB()->GetBody())));
+}
+
+void Box2dContactMonitor::EndContact(b2Contact* c) {
+  const std::uint64_t k = key(index_of(c->GetFixtureA()->GetBody()), index_of(c->GetFixtureB()->GetBody()));
+  auto it = std::find(plane_.begin(), plane_.end(), k);
+  if (it != plane_.end()) {
+    *it = plane_.back();
+    plane_.pop_back();
+  }
+}
+
+void Box2dContactMonitor::test_pair(b2Body* a, b2Body* b, bool across_x) {
+  // b is near the high edge of the seam's axis, a near the low edge: shift b by -L along that axis and
+  // by the shortest wrap-aware offset along the other one.
+  const double l = grid_.size();
+  const b2Vec2 pa = a->GetPosition();
+  const b2Vec2 pb = b->GetPosition();
+  double bx = pb.x, by = pb.y;
+  if (across_x) {
+    bx -= l;
+    by = pa.y + grid_.delta(pa.y, pb.y);
+  } else {
+    by -= l;
+    bx = pa.x + grid_.delta(pa.x, pb.x);
+  }
+  if (std::abs(bx - pa.x) > reach_ || std::abs(by - pa.y) > reach_) return;
+  b2Transform xb;
+  xb.Set(b2Vec2(static_cast<float>(bx), static_cast<float>(by)), b->GetAngle());
+  if (b2TestOverlap(a->GetFixtureList()->GetShape(), 0, b->GetFixtureList()->GetShape(), 0, a->GetTransform(), xb)) {
+    seam_.push_back(key(index_of(a), index_of(b)));
+  }
+}
+
+void Box2dContactMonitor::set_obstacles(std::span<b2Body* const> obstacles) {
+  const double l = grid_.size();
+  for (int axis = 0; axis < 2; ++axis) {
+    static_lo_[axis].clear();
+    static_hi_[axis].clear();
+    if (!grid_.wrap()) continue;
+    for (b2Body* b : obstacles) {
+      const double c = axis == 0 ? b->GetPosition().x : b->GetPosition().y;
+      if (c < reach_) static_lo_[axis].push_back(b);
+      if (c > l - reach_) static_hi_[axis].push_back(b);
+    }
+  }
+}
+
+void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
+  seam_.clear();
+  if (!grid_.wrap()) return;
+  const double l = grid_.size();
+  for (int axis = 0; axis < 2; ++axis) {
+    lo_.assign(static_lo_[axis].begin(), static_lo_[axis].end());
+    hi_.assign(static_hi_[axis].begin(), static_hi_[axis].end());
+    const std::size_t n_lo = lo_.size(), n_hi = hi_.size();
+    for (b2Body* b : bodies) {
+      // Two bodies can touch only if their centres are within reach_ along each axis, so a pair across
+      // the seam has one centre below reach_ and the other above L - reach_.
+      const b2Vec2 p = b->GetPosition();
+      const double c = axis == 0 ? p.x : p.y;
+      if (c < reach_) lo_.push_back(b);
+      if (c > l - reach_) hi_.push_back(b);
+    }
+    // Obstacles (first n_lo / n_hi entries) never move: skip obstacle-obstacle pairs.
+    for (std::size_t i = 0; i < lo_.size(); ++i)
+      for (std::size_t k = (i < n_lo ? n_hi : 0); k < hi_.size(); ++k)
+        if (lo_[i] != hi_[k]) test_pair(lo_[i], hi_[k], axis == 0);
+  }
+}
+
+void Box2dContactMonitor::finish_step() {
+  now_.assign(plane_.begin(), plane_.end());
+  now_.insert(now_.end(), seam_.begin(), seam_.end());
+  std::sort(now_.begin(), now_.end());
+  now_.erase(std::unique(now_.begin(), now_.end()), now_.end());
+  // New pairs: in now_ but not in prev_ (both sorted).
+  auto p = prev_.begin();
+  for (std::uint64_t k : now_) {
+    while (p != prev_.end() && *p < k) ++p;
+    if (p == prev_.end() || *p != k) {
+      // The larger member of the key is the obstacle, if any (its tag bit makes it the largest).
+      if ((k & 0xffffffffu) & kObstacleTag) ++obstacle_contacts_; else ++contacts_;
+    }
+  }
+  std::swap(prev_, now_);
+}
+
+}  // namespace hw

@@ -1,0 +1,58 @@
+#pragma once
+/// \file Contact monitoring of the Box2D backend: a b2ContactListener for contacts in the plane plus an
+/// exact wrap-aware overlap test (b2TestOverlap on shifted transforms) for bodies touching across the
+/// torus seam, which the planar b2World cannot see. A contact is counted once when a pair starts touching.
+#include <box2d/box2d.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "src/core/grid.hpp"
+
+namespace hw {
+
+/// User-data tag of obstacle bodies (static boxes of blocked cells): pointer = kObstacleTag | cell index.
+inline constexpr std::uintptr_t kObstacleTag = std::uintptr_t{1} << 31;
+
+/// Counts contacts that began, vehicle-vehicle and vehicle-obstacle, in the plane and across the seam
+/// (vehicle bodies' user data = vehicle index; obstacles' = kObstacleTag | cell).
+class Box2dContactMonitor final : public b2ContactListener {
+ public:
+  /// A monitor for bodies on `grid`; `max_aabb_width` bounds any body's AABB side (skin included), cells.
+  Box2dContactMonitor(const Grid& grid, double max_aabb_width);
+  /// Box2D callback: a pair of fixtures started touching.
+  void BeginContact(b2Contact* contact) override;
+  /// Box2D callback: a pair of fixtures stopped touching.
+  void EndContact(b2Contact* contact) override;
+  /// Registers the static obstacle bodies (once, after they are created).
+  void set_obstacles(std::span<b2Body* const> obstacles);
+  /// Finds the pairs that touch across the seam at the bodies' current poses (call before b2World::Step,
+  /// so both tests see the same poses Box2D's collision pass sees).
+  void scan_seam(std::span<b2Body* const> bodies);
+  /// After b2World::Step: merges both sets and counts the pairs that were not touching the step before.
+  void finish_step();
+  /// Vehicle-vehicle contacts that began so far.
+  long contacts() const { return contacts_; }
+  /// Vehicle-obstacle contacts that began so far.
+  long obstacle_contacts() const { return obstacle_contacts_; }
+  /// Pairs touching now (sorted keys lo<<32|hi), for tests.
+  const std::vector<std::uint64_t>& touching() const { return prev_; }
+
+ private:
+  static std::uint64_t key(std::uint64_t a, std::uint64_t b);
+  void test_pair(b2Body* a, b2Body* b, bool across_x);
+
+  Grid grid_;
+  double reach_;
+  std::vector<std::uint64_t> plane_;  // pairs touching in the plane (listener)
+  std::vector<std::uint64_t> seam_;   // pairs touching across the seam (this step's scan)
+  std::vector<std::uint64_t> now_;
+  std::vector<std::uint64_t> prev_;
+  std::vector<b2Body*> lo_, hi_;
+  std::vector<b2Body*> static_lo_[2], static_hi_[2];  // obstacles near the low / high edge, per axis
+  long contacts_ = 0;
+  long obstacle_contacts_ = 0;
+};
+
+}  // namespace hw

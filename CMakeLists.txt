@@ -33,7 +33,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(benchmark CONFIG)
 
 # Warnings for our own code only.
-set(HIGHWAYS_WARNINGS -Wall -Wextra -Werror)
+# -Wno-restrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329).
+set(HIGHWAYS_WARNINGS -Wall -Wextra -Werror -Wno-restrict)
 
 function(highways_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

@@ -106,10 +106,9 @@ void Simulator::hub_round() {
   // Planning phase (in the hub's order): congestion levels, fresh estimates of blocked vehicles, then planning.
   if (opt_.congestion) update_congestion();
   planning_.clear();
-  for (int v = 0; v < sc_.vehicle_count; ++v) {
+  for (int v = 0; v < sc_.vehicle_count; ++v) refresh_estimate(v);
+  for (int v = 0; v < sc_.vehicle_count; ++v)
     if (wants_plan(v)) planning_.push_back(v);
-    else refresh_estimate(v);
-  }
   // Iterative planning (paper Sec. 6): vehicles planning in the same round first plan and publish with the
   // conflict costs scaled down, then again with the costs raised a step each round; the last round is binding.
   const int rounds = planning_.size() >= 2 ? opt_.iterative_rounds : 1;

@@ -1,0 +1,43 @@
+#pragma once
+/// \file The Adaptive Highways Algorithm (paper Eq. 6): a time-augmented A* that prices predicted encounters
+/// with the other vehicles' published trajectories by type, using the hub's per-cell space-time index.
+#include "planning/search_engine.hpp"
+#include "src/core/planner.hpp"
+
+namespace hw {
+
+/// Parameters of AHA.
+struct AhaParams {
+  double delta_h = 8.0;        ///< cost of a predicted head-to-head encounter, s
+  double delta_s = 2.0;        ///< cost of a predicted head-to-side encounter (or with a stationary vehicle), s
+  double delta_0 = 0.0;        ///< cost of a predicted head-to-back encounter (following), s
+  double time_tol = 0.5;       ///< two stays in one cell conflict when they overlap after widening by this, s
+  double wait_step = 1.0;      ///< length of one Wait decision (and of the search's time buckets), s
+  double horizon = 20.0;       ///< encounters are priced and waits planned only this far ahead, s
+  double final_hold = 2.0;     ///< a vehicle at the end of its trajectory is assumed to stay this long, s
+  long max_expansions = 20000; ///< search bound; beyond it the vehicle waits and retries
+};
+
+/// "aha": time-augmented A* with encounter costs delta_h / delta_s / delta_0.
+class AhaPlanner final : public Planner {
+ public:
+  /// An AHA planner with the given parameters.
+  explicit AhaPlanner(const AhaParams& p) : p_(p) {}
+  /// "aha".
+  std::string_view name() const override { return "aha"; }
+  /// Fastest path with encounter costs, waits allowed within the horizon.
+  PlanResult plan(const PlanRequest& request, const Hub& hub) override;
+
+ private:
+  AhaParams p_;
+  SearchEngine engine_;
+  SearchResult result_;
+};
+
+/// Encounter cost (s) of vehicle `self` staying in `cell` from t_from to t_to (absolute times, s) with decision d,
+/// having entered with d_in, against the other vehicles' stays indexed in that cell: delta_h, delta_s or delta_0
+/// per other vehicle whose stay overlaps after widening by time_tol (each vehicle counted once, its worst type).
+double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell, Decision d, Decision d_in,
+                          double t_from, double t_to);
+
+}  // namespace hw

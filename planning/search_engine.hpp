@@ -1,0 +1,221 @@
+#pragma once
+/// \file One A* engine for both the plain search over sigma = (cell, R) and the time-augmented search over
+/// (sigma, motion, time bucket). Buffers are reused between searches and states are indexed densely, so the
+/// hot loop allocates nothing per node (the heap only grows past its largest earlier size).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "src/core/discrete.hpp"
+#include "src/core/grid.hpp"
+#include "src/core/limits.hpp"
+#include "src/core/trajectory.hpp"
+
+namespace hw {
+
+/// How one search is set up.
+struct SearchSpec {
+  DiscreteState start;       ///< start state (at rest)
+  Cell goal;                 ///< target cell (any orientation)
+  bool timed = false;        ///< time-augmented: states (sigma, motion, time), timing-model costs, Wait decisions
+  double wait_step = 1.0;    ///< timed: length of one Wait and width of one time bucket, s
+  double horizon = 20.0;     ///< timed: waits allowed and times told apart only up to this time after the start, s
+  long max_expansions = -1;  ///< search bound in expanded nodes (-1: unbounded)
+};
+
+/// What a search found: the decisions (Wait entries carry their durations in `waits`).
+struct SearchResult {
+  std::vector<Decision> decisions;  ///< decisions from the start, without the final stop
+  std::vector<double> waits;        ///< durations of the Wait decisions, in order, s
+  long expanded = 0;                ///< nodes expanded
+  double cost = 0.0;                ///< cost of the path found (time + penalties), s
+  bool found = false;               ///< a path to the goal was found within the bound
+};
+
+/// One candidate step handed to a cost policy (times relative to the start of the search). Read as a layer
+/// (sigma_k, t_k, d_k) of the trajectory, the vehicle stays in `from` from t_from to t_next taking decision d there.
+struct StepQuery {
+  int from = 0;                    ///< cell (dense index) the step starts in
+  int to = 0;                      ///< cell (dense index) the step ends in (== from for Rot and Wait)
+  Decision d = Decision::Wait;     ///< the decision
+  double t0 = 0.0;                 ///< moves: time the centre of `to` is reached; Rot/Wait: start (after braking), s
+  double t1 = 0.0;                 ///< moves: estimated time of leaving `to`; Rot/Wait: end, s
+  Decision d_in = Decision::Wait;  ///< decision that brought the vehicle into `from` (Wait at the start)
+  double t_from = 0.0;             ///< time the centre of `from` was reached (start of the stay in `from`), s
+  double t_next = 0.0;             ///< time the next state is reached (end of the stay in `from`), s
+};
+
+/// Time of the acceleration (or deceleration) overhead of a leg beyond cruise, s: v-bar / (2 u-bar).
+inline double accel_overhead(const Limits& lim) { return lim.unit_time ? 0.0 : 0.5 * lim.v_max / lim.u_max; }
+
+/// Admissible heuristic of the paper: torus Manhattan distance / v-bar, plus one turn if the route needs one, s.
+double grid_heuristic(const Grid& grid, const Limits& lim, DiscreteState s, Cell goal);
+
+/// Reusable A* search. A cost policy `P` supplies, per candidate step:
+///   bool admit(int from, int to, Decision d) const;   // false prunes the step (one-way lanes)
+///   double penalty(const StepQuery& q) const;         // extra cost >= 0, s
+/// and optionally
+///   double final_stay(int cell, Decision d_in, double t) const;  // extra cost of resting in the goal from t, s
+class SearchEngine {
+ public:
+  /// Runs one search; the result's vectors are reused (pass the same object every time).
+  template <class P>
+  void search(const Grid& grid, const Limits& lim, const SearchSpec& spec, const P& policy, SearchResult& out);
+
+ private:
+  // Motion of a state: 0 at rest, 1 moving in + direction (E or N), 2 moving in - direction (W or S).
+  struct Node {
+    double f;
+    double g;
+    int id;
+  };
+  void prepare(std::size_t states);
+  double heuristic(const Grid& grid, int cell, int r, int m, Cell goal) const;
+
+  std::vector<double> g_;
+  std::vector<float> t_;
+  std::vector<int> parent_;
+  std::vector<std::uint8_t> dec_;
+  std::vector<std::uint32_t> stamp_;  // 2*gen: seen this search, 2*gen+1: closed
+  std::vector<Node> heap_;
+  std::vector<int> path_;
+  std::uint32_t gen_ = 0;
+  // Per-search constants.
+  double t_move_ = 1.0, t_turn_ = 1.0, acc_ = 0.5;
+  bool timed_ = false;
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+
+template <class P>
+void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec& spec, const P& policy,
+                          SearchResult& out) {
+  out.decisions.clear();
+  out.waits.clear();
+  out.expanded = 0;
+  out.cost = 0.0;
+  out.found = false;
+  const int cells = grid.cells();
+  timed_ = spec.timed;
+  t_move_ = 1.0 / lim.v_max;
+  t_turn_ = turn_time(lim);
+  acc_ = timed_ ? accel_overhead(lim) : 0.0;
+  const int buckets = timed_ ? std::max(1, static_cast<int>(std::ceil(spec.horizon / spec.wait_step))) + 1 : 1;
+  const int motions = timed_ ? 3 : 1;
+  prepare(static_cast<std::size_t>(cells) * 2 * motions * buckets);
+  const std::uint32_t seen = 2 * gen_, closed = 2 * gen_ + 1;
+  const double inv_bucket = timed_ ? 1.0 / spec.wait_step : 0.0;
+  // Dense id = ((bucket * motions + m) * cells + cell) * 2 + r.
+  auto make_id = [&](int cell, int r, int m, int b) { return ((b * motions + m) * cells + cell) * 2 + r; };
+  auto bucket_of = [&](double t) {
+    if (!timed_) return 0;
+    const int b = static_cast<int>(t * inv_bucket);
+    return b < buckets - 1 ? b : buckets - 1;
+  };
+  auto cmp = [](const Node& a, const Node& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
+  heap_.clear();
+  const int start_cell = grid.index(spec.start.cell);
+  const int goal_cell = grid.index(spec.goal);
+  const int s0 = make_id(start_cell, static_cast<int>(spec.start.r), 0, 0);
+  stamp_[s0] = seen;
+  g_[s0] = 0.0;
+  t_[s0] = 0.0f;
+  parent_[s0] = -1;
+  dec_[s0] = static_cast<std::uint8_t>(Decision::Wait);
+  heap_.push_back({heuristic(grid, start_cell, static_cast<int>(spec.start.r), 0, spec.goal), 0.0, s0});
+  int found = -1;
+  long expanded = 0;
+
+  auto relax = [&](int nid, double g, double t, int parent, Decision d, int cell, int r, int m) {
+    if (stamp_[nid] == closed) return;
+    if (stamp_[nid] == seen && g >= g_[nid]) return;
+    stamp_[nid] = seen;
+    g_[nid] = g;
+    t_[nid] = static_cast<float>(t);
+    parent_[nid] = parent;
+    dec_[nid] = static_cast<std::uint8_t>(d);
+    heap_.push_back({g + heuristic(grid, cell, r, m, spec.goal), g, nid});
+    std::push_heap(heap_.begin(), heap_.end(), cmp);
+  };
+
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), cmp);
+    const Node cur = heap_.back();
+    heap_.pop_back();
+    if (stamp_[cur.id] == closed || cur.g > g_[cur.id]) continue;
+    stamp_[cur.id] = closed;
+    // Decode the dense id.
+    const int r = cur.id & 1;
+    const int rest = cur.id >> 1;
+    const int cell = rest % cells;
+    const int mb = rest / cells;
+    const int m = mb % motions;
+    if (cell == goal_cell) {
+      found = cur.id;
+      break;
+    }
+    if (spec.max_expansions >= 0 && expanded >= spec.max_expansions) break;
+    ++expanded;
+    const double t = t_[cur.id];
+    const Decision d_in = static_cast<Decision>(dec_[cur.id]);
+    const double stop = m != 0 ? acc_ : 0.0;  // deceleration owed before anything but continuing the leg
+    const Cell here = grid.cell(cell);
+    const Orient orient = static_cast<Orient>(r);
+    // Moves along the current axis.
+    const Decision moves[2] = {orient == Orient::H ? Decision::E : Decision::N,
+                               orient == Orient::H ? Decision::W : Decision::S};
+    for (int k = 0; k < 2; ++k) {
+      const Decision d = moves[k];
+      Cell nc;
+      if (!grid.neighbor(here, move_dir(d), nc)) continue;
+      const int to = grid.index(nc);
+      if (!policy.admit(cell, to, d)) continue;
+      const int nm = k + 1;
+      double dt = t_move_;
+      if (timed_) dt += m == nm ? 0.0 : (m == 0 ? acc_ : 2.0 * acc_);
+      const double tn = t + dt;
+      double pen = policy.penalty(StepQuery{cell, to, d, tn, tn + t_move_, d_in, t, tn});
+      if constexpr (requires { policy.final_stay(to, d, tn); }) {
+        if (to == goal_cell) pen += policy.final_stay(to, d, tn);
+      }
+      relax(make_id(to, r, timed_ ? nm : 0, bucket_of(tn)), cur.g + dt + pen, tn, cur.id, d, to, r, timed_ ? nm : 0);
+    }
+    // Turn in place (never two turns in a row: that is a slow wait).
+    if (d_in != Decision::Rot) {
+      const double tn = t + stop + t_turn_;
+      const double pen = policy.penalty(StepQuery{cell, cell, Decision::Rot, t + stop, tn, d_in, t, tn});
+      const int nr = 1 - r;
+      relax(make_id(cell, nr, 0, bucket_of(tn)), cur.g + stop + t_turn_ + pen, tn, cur.id, Decision::Rot, cell, nr, 0);
+    }
+    // Wait (timed search only, within the horizon).
+    if (timed_ && t < spec.horizon) {
+      const double tn = t + stop + spec.wait_step;
+      const double pen = policy.penalty(StepQuery{cell, cell, Decision::Wait, t + stop, tn, d_in, t, tn});
+      relax(make_id(cell, r, 0, bucket_of(tn)), cur.g + stop + spec.wait_step + pen, tn, cur.id, Decision::Wait, cell,
+            r, 0);
+    }
+  }
+  out.expanded = expanded;
+  if (found < 0) return;
+  out.found = true;
+  out.cost = g_[found];
+  path_.clear();
+  for (int id = found; parent_[id] >= 0; id = parent_[id]) path_.push_back(id);
+  std::reverse(path_.begin(), path_.end());
+  for (int id : path_) {
+    const Decision d = static_cast<Decision>(dec_[id]);
+    if (d == Decision::Wait) {
+      // Merge consecutive waits into one.
+      if (!out.decisions.empty() && out.decisions.back() == Decision::Wait) {
+        out.waits.back() += spec.wait_step;
+        continue;
+      }
+      out.waits.push_back(spec.wait_step);
+    }
+    out.decisions.push_back(d);
+  }
+}
+
+}  // namespace hw

@@ -1,0 +1,14 @@
+# Paper Fig. 9: four vehicles with head-on and head-to-side conflicts. 0 and 1 meet head-on in row 8; 2 and 3
+# cross row 8 northwards and southwards. AHA detours to avoid the head-on meeting and waits for side conflicts.
+grid: {size: 20, wrap: true}
+vehicles:
+  list:
+    - {start: [3, 8], heading: H, targets: [[13, 8]]}   # 0: east along row 8
+    - {start: [13, 8], heading: H, targets: [[3, 8]]}   # 1: west along row 8 (head-on with 0)
+    - {start: [7, 3], heading: V, targets: [[7, 13]]}   # 2: north across row 8
+    - {start: [10, 13], heading: V, targets: [[10, 3]]} # 3: south across row 8
+planner:
+  name: aha
+  replan_after: 3
+seed: 1
+duration: 60

@@ -146,10 +146,8 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
   spec.base = resolve(name, root["base"].Scalar());
   if (const YAML::Node inc = root["include"]) {
     for (const std::string& f : string_list(name, inc, "include")) {
-      const std::string path = resolve(name, f);
-      const YAML::Node frag = load_yaml(read_text(path, "YAML fragment"), path);
-      if (!frag.IsMap()) throw InputError(path, 1, 1, "an included fragment must be a map of scenario keys");
-      flatten(frag, "", spec.fixed);
+      const std::vector<Override> ov = fragment_overrides(resolve(name, f));
+      spec.fixed.insert(spec.fixed.end(), ov.begin(), ov.end());
     }
   }
   if (const YAML::Node set = root["set"]) {
@@ -195,6 +193,14 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
     if (total > 1000000) fail_at(name, sw, "the sweep has more than 1000000 runs");
   }
   return spec;
+}
+
+std::vector<Override> fragment_overrides(const std::string& path) {
+  const YAML::Node frag = load_yaml(read_text(path, "YAML fragment"), path);
+  if (!frag.IsMap()) throw InputError(path, 1, 1, "an included fragment must be a map of scenario keys");
+  std::vector<Override> out;
+  flatten(frag, "", out);
+  return out;
 }
 
 SweepSpec load_sweep(const std::string& path) { return parse_sweep(read_text(path, "sweep file"), path); }

@@ -49,6 +49,9 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name);
 /// Loads a sweep file; throws InputError.
 SweepSpec load_sweep(const std::string& path);
 
+/// The overrides a YAML fragment file stands for (nested maps become dotted keys); throws InputError.
+std::vector<Override> fragment_overrides(const std::string& path);
+
 /// Every combination of the axes (the last axis varies fastest), numbered from 1.
 std::vector<SweepRun> expand_sweep(const SweepSpec& spec);
 

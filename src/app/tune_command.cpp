@@ -33,6 +33,7 @@ struct TuneArgs {
   int refinements = 3;
   int jobs = 0;
   RunOptions opt;
+  std::vector<std::string> includes;
   bool quiet = false;
   std::vector<std::string> argv;  // for the header comment
 };
@@ -80,7 +81,13 @@ int do_tune(const TuneArgs& a) {
   // The scenario with the run options applied and the planner chosen; validated before any run.
   RunOptions opt = a.opt;
   opt.planner = a.planner;
-  const Scenario base = load_with_options(a.scenario, opt);
+  std::vector<Override> fixed;
+  for (const auto& f : a.includes) {
+    const auto ov = fragment_overrides(f);
+    fixed.insert(fixed.end(), ov.begin(), ov.end());
+  }
+  for (const auto& o : overrides_of(opt)) fixed.push_back(o);
+  const Scenario base = load_scenario(a.scenario, fixed);
   (void)make_simulator(base);
   const std::vector<ParamSpec> specs = planner_specs(a.planner);
   std::vector<TuneParam> params;
@@ -101,7 +108,6 @@ int do_tune(const TuneArgs& a) {
   check_writable(md, "--markdown");
 
   const int threads = a.jobs > 0 ? a.jobs : default_jobs();
-  const std::vector<Override> fixed = overrides_of(opt);
   int evals = 0;
   const auto t0 = std::chrono::steady_clock::now();
   TuneBatch batch = [&](const std::vector<TunePoint>& pts) {
@@ -189,6 +195,7 @@ void add_tune_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--vehicles", args->opt.vehicles, "Number of vehicles");
   cmd->add_option("--duration", args->opt.duration, "Simulated time per run, s");
   cmd->add_option("--set", args->opt.sets, "Override any scenario key (repeatable)");
+  cmd->add_option("--include", args->includes, "Apply a YAML fragment (e.g. an earlier tune result) first (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No per-point lines on stderr");
   cmd->callback([args, cmd, &exit_code] {
     args->argv.clear();

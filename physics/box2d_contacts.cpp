@@ -9,10 +9,20 @@ namespace {
 
 std::uint64_t index_of(b2Body* b) { return static_cast<std::uint64_t>(b->GetUserData().pointer); }
 
+// Shortest signed difference of two coordinates in [0, l) on a torus of side l (no fmod: |b - a| < l).
+double wrap_delta(double a, double b, double l) {
+  double d = b - a;
+  if (d > 0.5 * l) d -= l;
+  else if (d < -0.5 * l) d += l;
+  return d;
+}
+
 }  // namespace
 
-Box2dContactMonitor::Box2dContactMonitor(const Grid& grid, double max_aabb_width)
-    : grid_(grid), reach_(max_aabb_width) {}
+Box2dContactMonitor::Box2dContactMonitor(const Grid& grid, double vehicle_half_extent)
+    : grid_(grid),
+      vehicle_half_(vehicle_half_extent + 5e-4),
+      reach_(std::max(2.0 * vehicle_half_, vehicle_half_ + kObstacleHalf)) {}
 
 std::uint64_t Box2dContactMonitor::key(std::uint64_t a, std::uint64_t b) {
   if (a > b) std::swap(a, b);
@@ -41,12 +51,15 @@ void Box2dContactMonitor::test_pair(b2Body* a, b2Body* b, bool across_x) {
   double bx = pb.x, by = pb.y;
   if (across_x) {
     bx -= l;
-    by = pa.y + grid_.delta(pa.y, pb.y);
+    by = pa.y + wrap_delta(pa.y, pb.y, l);
   } else {
     by -= l;
-    bx = pa.x + grid_.delta(pa.x, pb.x);
+    bx = pa.x + wrap_delta(pa.x, pb.x, l);
   }
-  if (std::abs(bx - pa.x) > reach_ || std::abs(by - pa.y) > reach_) return;
+  // Cheap rejection on the centres: closer than the two largest AABB half-sides along both axes.
+  const double reach = (index_of(a) & kObstacleTag ? kObstacleHalf : vehicle_half_) +
+                       (index_of(b) & kObstacleTag ? kObstacleHalf : vehicle_half_);
+  if (std::abs(bx - pa.x) > reach || std::abs(by - pa.y) > reach) return;
   b2Transform xb;
   xb.Set(b2Vec2(static_cast<float>(bx), static_cast<float>(by)), b->GetAngle());
   if (b2TestOverlap(a->GetFixtureList()->GetShape(), 0, b->GetFixtureList()->GetShape(), 0, a->GetTransform(), xb)) {

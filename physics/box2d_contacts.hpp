@@ -19,8 +19,9 @@ inline constexpr std::uintptr_t kObstacleTag = std::uintptr_t{1} << 31;
 /// (vehicle bodies' user data = vehicle index; obstacles' = kObstacleTag | cell).
 class Box2dContactMonitor final : public b2ContactListener {
  public:
-  /// A monitor for bodies on `grid`; `max_aabb_width` bounds any body's AABB side (skin included), cells.
-  Box2dContactMonitor(const Grid& grid, double max_aabb_width);
+  /// A monitor for bodies on `grid`; `vehicle_half_extent` bounds half of a vehicle's AABB side at any
+  /// heading (its half-diagonal, skin included), cells. Obstacles are unit boxes.
+  Box2dContactMonitor(const Grid& grid, double vehicle_half_extent);
   /// Box2D callback: a pair of fixtures started touching.
   void BeginContact(b2Contact* contact) override;
   /// Box2D callback: a pair of fixtures stopped touching.
@@ -43,8 +44,11 @@ class Box2dContactMonitor final : public b2ContactListener {
   static std::uint64_t key(std::uint64_t a, std::uint64_t b);
   void test_pair(b2Body* a, b2Body* b, bool across_x);
 
+  static constexpr double kObstacleHalf = 0.5 + 5e-4;  // half side of an obstacle box, with rounding margin
+
   Grid grid_;
-  double reach_;
+  double vehicle_half_;  // half AABB side of a vehicle, cells
+  double reach_;         // largest centre distance (per axis) at which two bodies can touch, cells
   std::vector<std::uint64_t> plane_;  // pairs touching in the plane (listener)
   std::vector<std::uint64_t> seam_;   // pairs touching across the seam (this step's scan)
   std::vector<std::uint64_t> now_;

@@ -18,6 +18,20 @@ constexpr float kFriction = 0.3f;         // between vehicles (only matters once
 
 double deadband(double v) { return std::abs(v) < kReportDeadband ? 0.0 : v; }
 
+/// Grid::delta without fmod, for coordinates in [0, L) (|b - a| < L): the controller calls it 4x per vehicle-step.
+struct FastDelta {
+  bool wrap;
+  double l;
+  double operator()(double a, double b) const {
+    double d = b - a;
+    if (wrap) {
+      if (d > 0.5 * l) d -= l;
+      else if (d < -0.5 * l) d += l;
+    }
+    return d;
+  }
+};
+
 }  // namespace
 
 const std::vector<ParamSpec>& box2d_param_specs() {
@@ -92,9 +106,8 @@ void Box2dDynamics::reset(std::span<const VehicleState> initial) {
   m.bodies.clear();
   m.track.clear();
   const double skin = b2_polygonRadius;  // Box2D inflates polygons by this: shrink the core box by it
-  // Widest AABB of any body (vehicle at 45 degrees, or a unit obstacle box), with margin for float rounding.
-  const double max_width = std::max(2.0 * m.def.footprint.half_diagonal(), 1.0) + 1e-3;
-  m.contacts = std::make_unique<Box2dContactMonitor>(m.def.grid, max_width);
+  // The skinned box is the footprint with rounded corners: its AABB half-side never exceeds the half-diagonal.
+  m.contacts = std::make_unique<Box2dContactMonitor>(m.def.grid, m.def.footprint.half_diagonal());
   m.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   m.world->SetAllowSleeping(false);
   m.world->SetContactListener(m.contacts.get());
@@ -159,19 +172,26 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
   const double a_lim = lim.u_max * (1.0 + g.margin);
   const double alpha_lim = lim.alpha_max * (1.0 + g.margin);
   double peak = peak_force_ratio_;
+  const FastDelta delta{grid.wrap(), static_cast<double>(grid.size())};
   // 1. Tracking law: advance each reference exactly, then push the body toward it.
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     TrackState& t = m.track[i];
     b2Body* b = m.bodies[i];
     const VehicleState prev = t.ref;
-    ideal_advance(grid, lim, goals[i], dt, t.ref);
-    const double nx = grid.delta(prev.x, t.ref.x) / dt;
-    const double ny = grid.delta(prev.y, t.ref.y) / dt;
+    const MotionGoal& goal = goals[i];
+    // A reference at rest on its goal stays there: skip the profile (most waiting vehicles).
+    const bool settled = t.ref.v == 0.0 && t.ref.omega == 0.0 &&
+                         (goal.kind == MotionGoal::Kind::Hold ||
+                          (goal.kind == MotionGoal::Kind::Translate && t.ref.x == goal.x && t.ref.y == goal.y) ||
+                          (goal.kind == MotionGoal::Kind::Rotate && t.ref.theta == goal.theta));
+    if (!settled) ideal_advance(grid, lim, goal, dt, t.ref);
+    const double nx = delta(prev.x, t.ref.x) / dt;
+    const double ny = delta(prev.y, t.ref.y) / dt;
     const double nth = (t.ref.theta - prev.theta) / dt;
     const b2Vec2 p = b->GetPosition();
     const b2Vec2 vel = b->GetLinearVelocity();
-    t.ax = tracking_accel(grid.delta(p.x, prev.x), t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
-    t.ay = tracking_accel(grid.delta(p.y, prev.y), t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
+    t.ax = tracking_accel(delta(p.x, prev.x), t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
+    t.ay = tracking_accel(delta(p.y, prev.y), t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
     t.alpha = tracking_accel(prev.theta - b->GetAngle(), t.rth, nth, b->GetAngularVelocity(), dt, g.heading_gain,
                              g.heading_rate_gain, alpha_lim);
     t.rx = nx;

@@ -26,7 +26,6 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   j["wall_time_s"] = wall_time_s;
   j["realtime_factor"] = wall_time_s > 0 ? s.sim_time_s / wall_time_s : 0.0;
   j["physics_engine_s"] = sim.dynamics().engine_time_s();  // wall time inside b2World::Step (box2d), s
-  j["physics_engine_s"] = sim.dynamics().engine_time_s();  // wall time inside b2World::Step (box2d), s
   j["avg_speed"] = s.avg_speed;
   j["missions_completed"] = s.missions_completed;
   j["throughput"] = s.throughput;

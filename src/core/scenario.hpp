@@ -63,7 +63,7 @@ struct Scenario {
   Limits limits;                     ///< dynamic limits
   double hub_period = 0.1;           ///< h: time between hub rounds, s
   double dt = 0.01;                  ///< physics step, s
-  std::string dynamics = "ideal";    ///< dynamics backend name
+  std::string dynamics = "box2d";    ///< dynamics backend name (box2d rigid bodies; "ideal" for fast sweeps)
   int dynamics_line = 0;             ///< where `dynamics` was given (1-based, 0 = default)
   int dynamics_col = 0;              ///< column of `dynamics`
   ParamSet physics;                  ///< extra backend parameters (physics: block minus dt)

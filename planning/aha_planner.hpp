@@ -9,7 +9,7 @@ namespace hw {
 /// Parameters of AHA.
 struct AhaParams {
   double delta_h = 8.0;        ///< cost of a predicted head-to-head encounter, s
-  double delta_s = 2.0;        ///< cost of a predicted head-to-side encounter (or with a stationary vehicle), s
+  double delta_s = 4.0;        ///< cost of a predicted head-to-side encounter (or with a stationary vehicle), s
   double delta_0 = 0.0;        ///< cost of a predicted head-to-back encounter (following), s
   double time_tol = 0.5;       ///< two stays in one cell conflict when they overlap after widening by this, s
   double wait_step = 1.0;      ///< length of one Wait decision (and of the search's time buckets), s

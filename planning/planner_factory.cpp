@@ -2,7 +2,11 @@
 
 #include <limits>
 
+#include "planning/aha_planner.hpp"
 #include "planning/astar_planner.hpp"
+#include "planning/myopic_planner.hpp"
+#include "planning/rba_planner.hpp"
+#include "planning/whca_planner.hpp"
 #include "src/core/input_error.hpp"
 
 namespace hw {
@@ -17,31 +21,69 @@ const std::vector<ParamSpec>& shared_specs() {
       {"congestion.tau", 5.0, 1e-3, 1e6, "tau: time constant of the congestion level, s"},
       {"congestion.c_max", 2.0, 0.0, 1e6, "c_max: congestion cost of a cell holding a stopped vehicle, s"},
       {"iterative.rounds", 1.0, 1.0, 100.0, "planning rounds for vehicles that plan in the same hub round"},
+      {"iterative.step", 0.0, 0.0, 1.0,
+       "factor added to the conflict costs each round (0: 1/(rounds-1)); the last round uses the full costs"},
   };
   return specs;
 }
 
+const std::vector<ParamSpec>& own_specs(const std::string& name) {
+  static const std::vector<ParamSpec> none;
+  static const std::vector<ParamSpec> myopic = {
+      {"delta", 6.0, 0.0, 1e6, "delta-hat: cost of entering a cell another vehicle occupies at planning time, s"},
+  };
+  static const std::vector<ParamSpec> rba = {
+      {"delta", 6.0, 0.0, 1e6, "delta-hat: cost of entering a cell in another vehicle's reserved area, s"},
+      {"horizon", 3.0, 0.0, kInf, "e-hat: reserved cells count only within this Manhattan distance of the start, cells"},
+  };
+  static const std::vector<ParamSpec> aha = {
+      {"delta_h", 8.0, 0.0, 1e6, "cost of a predicted head-to-head encounter, s"},
+      {"delta_s", 4.0, 0.0, 1e6, "cost of a predicted head-to-side encounter (or with a stationary vehicle), s"},
+      {"delta_0", 0.0, 0.0, 1e6, "cost of a predicted head-to-back encounter (same direction), s"},
+      {"time_tol", 0.5, 0.0, 100.0, "stays in one cell conflict if they overlap after widening by this, s"},
+      {"wait_step", 1.0, 0.05, 100.0, "length of one planned Wait and width of the search's time buckets, s"},
+      {"horizon", 20.0, 0.0, 1000.0, "encounters are priced and waits planned only this far ahead, s"},
+      {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
+      {"max_expansions", 20000.0, 100.0, 1e9, "search bound in expanded nodes; beyond it the vehicle waits, retries"},
+  };
+  if (name == "myopic") return myopic;
+  if (name == "rba" || name == "fha") return rba;
+  static const std::vector<ParamSpec> whca = {
+      {"window", 30.0, 0.0, 1000.0, "W: other vehicles' trajectories are hard constraints this far ahead, s"},
+      {"period", 0.0, 0.0, 1e6, "re-plan period: a plan ends at its first break point after this long, s (0: off)"},
+      {"margin", 0.5, 0.0, 100.0, "stays in one cell conflict if they overlap after widening by this, s"},
+      {"wait_step", 1.0, 0.05, 100.0, "length of one planned Wait and width of the search's time buckets, s"},
+      {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
+      {"reserved_hold", 1.0, 0.0, 1e6, "cells reserved by others at planning time count as taken this long, s"},
+      {"max_expansions", 20000.0, 100.0, 1e9, "search bound; beyond it the vehicle takes the plain shortest path"},
+  };
+  if (name == "aha") return aha;
+  if (name == "whca") return whca;
+  return none;
+}
+
 }  // namespace
 
-std::vector<std::string> planner_names() { return {"astar"}; }
+std::vector<std::string> planner_names() { return {"astar", "myopic", "rba", "fha", "aha", "whca"}; }
 
 std::vector<ParamSpec> planner_specs(const std::string& name) {
-  std::vector<ParamSpec> specs;
-  if (name == "astar") specs = {};
-  else return {};
+  bool known = false;
+  for (const auto& n : planner_names()) known = known || n == name;
+  if (!known) return {};
+  std::vector<ParamSpec> specs = own_specs(name);
   specs.insert(specs.end(), shared_specs().begin(), shared_specs().end());
   return specs;
 }
 
 std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& options) {
   const std::string& name = sc.planner.name;
+  const std::string where = sc.planner.line > 0 ? sc.file : sc.file + " (command line)";
   bool known = false;
   for (const auto& n : planner_names()) known = known || n == name;
   if (!known) {
     std::string list;
     for (const auto& n : planner_names()) list += (list.empty() ? "" : ", ") + n;
-    throw InputError(sc.planner.line > 0 ? sc.file : sc.file + " (command line)", sc.planner.line, sc.planner.col,
-                     "unknown planner '" + name + "' (known: " + list + ")");
+    throw InputError(where, sc.planner.line, sc.planner.col, "unknown planner '" + name + "' (known: " + list + ")");
   }
   const std::vector<ParamSpec> specs = planner_specs(name);
   sc.planner.common.check_known(shared_specs(), "'planner' (per-planner parameters go in 'planner." + name + "')");
@@ -60,7 +102,39 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
   options.congestion_tau = get("congestion.tau");
   options.congestion_c_max = get("congestion.c_max");
   options.iterative_rounds = static_cast<int>(get("iterative.rounds"));
-  (void)kInf;
+  options.iterative_step = get("iterative.step");
+  if (name == "myopic") return std::make_unique<MyopicPlanner>(get("delta"));
+  if (name == "rba") return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), false);
+  if (name == "fha") {
+    if (sc.wrap && sc.grid_size % 2 != 0)
+      throw InputError(where, sc.planner.line, sc.planner.col,
+                       "planner 'fha' needs an even grid size on a torus (one-way lanes alternate by parity), got " +
+                           std::to_string(sc.grid_size));
+    return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), true);
+  }
+  if (name == "aha") {
+    AhaParams a;
+    a.delta_h = get("delta_h");
+    a.delta_s = get("delta_s");
+    a.delta_0 = get("delta_0");
+    a.time_tol = get("time_tol");
+    a.wait_step = get("wait_step");
+    a.horizon = get("horizon");
+    a.final_hold = get("final_hold");
+    a.max_expansions = static_cast<long>(get("max_expansions"));
+    return std::make_unique<AhaPlanner>(a);
+  }
+  if (name == "whca") {
+    WhcaParams w;
+    w.window = get("window");
+    w.period = get("period");
+    w.margin = get("margin");
+    w.wait_step = get("wait_step");
+    w.final_hold = get("final_hold");
+    w.reserved_hold = get("reserved_hold");
+    w.max_expansions = static_cast<long>(get("max_expansions"));
+    return std::make_unique<WhcaPlanner>(w);
+  }
   return std::make_unique<AStarPlanner>();
 }
 

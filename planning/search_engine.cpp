@@ -34,6 +34,7 @@ double SearchEngine::heuristic(const Grid& grid, int cell, int r, int m, Cell go
   const Cell c = grid.cell(cell);
   const int dx = std::abs(grid.idelta(c.i, goal.i));
   const int dy = std::abs(grid.idelta(c.j, goal.j));
+  if (dx == 0 && dy == 0) return 0.0;  // at the goal (its final stop is already in g)
   const bool horiz = r == static_cast<int>(Orient::H);
   const bool turn = (dx != 0 && dy != 0) || (dx != 0 && !horiz) || (dy != 0 && horiz);
   // Maps with obstacles: exact (breadth-first) distance instead of Manhattan; +inf when unreachable.

@@ -180,7 +180,10 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
       if constexpr (requires { policy.final_stay(to, d, tn); }) {
         if (to == goal_cell) pen += policy.final_stay(to, d, tn);
       }
-      relax(make_id(to, r, timed_ ? nm : 0, bucket_of(tn)), cur.g + dt + pen, tn, cur.id, d, to, r, timed_ ? nm : 0);
+      // Arriving at the goal includes the final deceleration to rest (timed search).
+      const double stop_at_goal = to == goal_cell ? acc_ : 0.0;
+      relax(make_id(to, r, timed_ ? nm : 0, bucket_of(tn)), cur.g + dt + pen + stop_at_goal, tn + stop_at_goal, cur.id,
+            d, to, r, timed_ ? nm : 0);
     }
     // Turn in place (never two turns in a row: that is a slow wait).
     if (d_in != Decision::Rot) {

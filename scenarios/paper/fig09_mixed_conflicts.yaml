@@ -3,10 +3,10 @@
 grid: {size: 20, wrap: true}
 vehicles:
   list:
-    - {start: [3, 8], heading: H, targets: [[13, 8]]}   # 0: east along row 8
-    - {start: [13, 8], heading: H, targets: [[3, 8]]}   # 1: west along row 8 (head-on with 0)
-    - {start: [7, 3], heading: V, targets: [[7, 13]]}   # 2: north across row 8
-    - {start: [10, 13], heading: V, targets: [[10, 3]]} # 3: south across row 8
+    - {start: [3, 8], heading: H, targets: [[11, 8]]}   # 0: east along row 8
+    - {start: [12, 8], heading: H, targets: [[4, 8]]}   # 1: west along row 8 (head-on with 0)
+    - {start: [6, 4], heading: V, targets: [[6, 12]]}   # 2: north across row 8
+    - {start: [9, 12], heading: V, targets: [[9, 4]]}   # 3: south across row 8
 planner:
   name: aha
   replan_after: 3

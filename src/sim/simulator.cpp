@@ -118,9 +118,17 @@ void Simulator::hub_round() {
   // A vehicle reserves right after it has planned (paper Sec. 4.2: "The vehicles proceed to reserving space
   // immediately after planning"), so the next planner in the order sees its new reservation. Calling
   // reserve_vehicle twice in a round is harmless: the second call asks for the same cells.
+  // A plan that starts with a turn reserves nothing new, so its cell after the turn is claimed too for the rest of
+  // the planning phase (the reservation phase below releases it again while the vehicle turns): this is what
+  // breaks the symmetry of a head-on re-plan for RBA (paper Fig. 7a).
   for (int v : planning_) {
     plan_vehicle(v, 1.0, true);
     reserve_vehicle(v);
+    const VehicleRuntime& r = w_.vehicles[v];
+    if (r.mode == Mode::Rotating && r.k + 2 < r.traj.steps.size() && is_move(r.traj.steps[r.k + 1].d)) {
+      const int next = grid_.index(r.traj.steps[r.k + 2].s.cell);
+      hub_.request(v, std::span<const int>(&next, 1));
+    }
   }
   process_due_requests();
   for (int v = 0; v < sc_.vehicle_count; ++v)

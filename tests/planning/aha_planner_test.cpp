@@ -1,0 +1,99 @@
+// AHA: encounter classification and its reaction to published trajectories through the space-time index.
+#include "planning/aha_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "planning/encounter.hpp"
+
+namespace hw {
+namespace {
+
+bool has(const Trajectory& tr, Decision d) {
+  return std::any_of(tr.steps.begin(), tr.steps.end(), [d](const TrajStep& s) { return s.d == d; });
+}
+
+bool leaves_row(const Trajectory& tr, int row) {
+  return std::any_of(tr.steps.begin(), tr.steps.end(), [row](const TrajStep& s) { return s.s.cell.j != row; });
+}
+
+Trajectory straight(const Grid& g, DiscreteState s, Decision d, int n, double t0) {
+  return make_trajectory(g, s, t0, std::vector<Decision>(n, d), {}, Limits{});
+}
+
+PlanRequest request(int v, DiscreteState s, Cell goal) {
+  PlanRequest r;
+  r.vehicle = v;
+  r.start = s;
+  r.goal = goal;
+  return r;
+}
+
+}  // namespace
+
+TEST(Encounter, TypesFollowTheTwoDecisions) {
+  EXPECT_EQ(classify_encounter(Decision::E, Decision::W), Encounter::HeadToHead);
+  EXPECT_EQ(classify_encounter(Decision::N, Decision::S), Encounter::HeadToHead);
+  EXPECT_EQ(classify_encounter(Decision::E, Decision::N), Encounter::HeadToSide);
+  EXPECT_EQ(classify_encounter(Decision::E, Decision::Wait), Encounter::HeadToSide);
+  EXPECT_EQ(classify_encounter(Decision::Rot, Decision::S), Encounter::HeadToSide);
+  EXPECT_EQ(classify_encounter(Decision::W, Decision::W), Encounter::HeadToBack);
+}
+
+TEST(AhaPlanner, DetoursForAHeadOnTrajectoryAndGoesStraightWhenItIsCheap) {
+  const Grid g(24, true);
+  Hub hub(g, 2);
+  hub.publish(1, straight(g, {{12, 8}, Orient::H}, Decision::W, 8, 0.0));  // 12 -> 4 along row 8
+  AhaParams p;
+  AhaPlanner aha(p);
+  const PlanResult r = aha.plan(request(0, {{4, 8}, Orient::H}, {12, 8}), hub);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(leaves_row(r.trajectory, 8));
+  p.delta_h = 0.0;
+  AhaPlanner cheap(p);
+  const PlanResult s = cheap.plan(request(0, {{4, 8}, Orient::H}, {12, 8}), hub);
+  ASSERT_TRUE(s.found);
+  EXPECT_FALSE(leaves_row(s.trajectory, 8));
+  EXPECT_LT(s.trajectory.arrival(), r.trajectory.arrival());
+}
+
+TEST(AhaPlanner, WaitsForACrossingVehicle) {
+  const Grid g(24, true);
+  Hub hub(g, 2);
+  // Vehicle 1 crosses row 8 at column 8 northwards, reaching (8, 8) at 4.5 s: vehicle 0 would be there at 4.5 s.
+  hub.publish(1, straight(g, {{8, 4}, Orient::V}, Decision::N, 8, 0.0));
+  AhaParams p;
+  p.delta_s = 4.0;
+  AhaPlanner aha(p);
+  const PlanResult r = aha.plan(request(0, {{4, 8}, Orient::H}, {12, 8}), hub);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(has(r.trajectory, Decision::Wait) && r.trajectory.steps.size() > 2);
+  EXPECT_FALSE(leaves_row(r.trajectory, 8));  // no detour for a side conflict: waiting is cheaper
+  // The encounter is really priced: the same query on the plain straight path costs delta_s.
+  EXPECT_GT(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::E, Decision::E, 4.5, 5.5), 0.0);
+}
+
+TEST(AhaPlanner, FollowingIsFreeWithDeltaZero) {
+  const Grid g(24, true);
+  Hub hub(g, 2);
+  hub.publish(1, straight(g, {{5, 8}, Orient::H}, Decision::E, 10, 0.0));  // just ahead, same direction
+  AhaParams p;
+  AhaPlanner aha(p);
+  const PlanResult r = aha.plan(request(0, {{4, 8}, Orient::H}, {12, 8}), hub);
+  ASSERT_TRUE(r.found);
+  EXPECT_FALSE(leaves_row(r.trajectory, 8));
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({7, 8}), Decision::E, Decision::E, 3.5, 4.5), 0.0);
+}
+
+TEST(AhaPlanner, IgnoresItsOwnTrajectoryAndStaysBeyondTheHorizon) {
+  const Grid g(24, true);
+  Hub hub(g, 2);
+  hub.publish(0, straight(g, {{12, 8}, Orient::H}, Decision::W, 8, 0.0));
+  AhaParams p;
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::E, Decision::E, 4.0, 5.0), 0.0);
+  EXPECT_GT(aha_encounter_cost(hub, p, 1, g.index({8, 8}), Decision::E, Decision::E, 4.0, 5.0), 0.0);
+  EXPECT_EQ(aha_encounter_cost(hub, p, 1, g.index({8, 8}), Decision::E, Decision::E, 40.0, 41.0), 0.0);
+}
+
+}  // namespace hw

@@ -85,11 +85,18 @@ PlanResult WhcaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   spec.max_expansions = p_.max_expansions;
   fell_back_ = false;
   engine_.search(grid, req.limits, spec, Constraints{hub, p_, req.limits, req.vehicle, req.now}, result_);
-  const long expanded = result_.expanded;
-  if (!result_.found || result_.cost >= kBlocked) {
-    // Boxed in within the bound: take the plain shortest path (reservations keep it safe) and re-plan soon.
+  long expanded = 0;  // nodes of a windowed search that was given up
+  if (result_.found && result_.cost >= kBlocked) {
+    // Boxed in within the window (e.g. by paths planned before it through its own cell): keep the path with the
+    // fewest conflicts, then the fastest; reservations keep it safe.
+    ++boxed_;
+    fell_back_ = true;
+  }
+  if (!result_.found) {
+    // Search bound exhausted: take the plain shortest path (reservations keep it safe).
     ++fallbacks_;
     fell_back_ = true;
+    expanded = result_.expanded;
     SearchSpec plain;
     plain.start = req.start;
     plain.goal = req.goal;
@@ -100,7 +107,8 @@ PlanResult WhcaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   r.expanded += expanded;
   if (!r.found) return r;
   // Re-plan period: stop at the first break point after it (the vehicle is at rest there anyway).
-  const std::size_t keep = whca_cut(r.trajectory, req.now, p_.period);
+  const std::size_t keep =
+      p_.period > 0.0 ? whca_cut(r.trajectory, req.now, p_.period) : result_.decisions.size();
   if (keep < result_.decisions.size()) {
     std::size_t waits = 0;
     for (std::size_t k = 0; k < keep; ++k) waits += result_.decisions[k] == Decision::Wait;

@@ -9,13 +9,13 @@ namespace hw {
 
 /// Parameters of WHCA*.
 struct WhcaParams {
-  double window = 10.0;         ///< W: other vehicles' trajectories are hard constraints this far ahead, s
-  double period = 5.0;          ///< re-plan period: the plan ends at its first break point after this long, s
+  double window = 30.0;         ///< W: other vehicles' trajectories are hard constraints this far ahead, s
+  double period = 0.0;          ///< re-plan period: the plan ends at its first break point after this long, s (0: off)
   double margin = 0.5;          ///< two stays in one cell conflict when they overlap after widening by this, s
   double wait_step = 1.0;       ///< length of one Wait decision (and of the search's time buckets), s
   double final_hold = 2.0;      ///< a vehicle at the end of its trajectory is assumed to stay this long, s
   double reserved_hold = 1.0;   ///< cells reserved by others at planning time count as taken this long, s
-  long max_expansions = 20000;  ///< search bound; beyond it (boxed in) the vehicle takes the plain shortest path
+  long max_expansions = 20000;  ///< search bound; beyond it the vehicle takes the plain shortest path
 };
 
 /// "whca": windowed cooperative space-time A* with reservation-table (published trajectory) constraints.
@@ -25,11 +25,13 @@ class WhcaPlanner final : public Planner {
   explicit WhcaPlanner(const WhcaParams& p) : p_(p) {}
   /// "whca".
   std::string_view name() const override { return "whca"; }
-  /// A conflict-free path within the window (the plain shortest path if none is found), cut at the re-plan period.
+  /// A conflict-free path within the window (the fewest-conflict path when boxed in), cut at the re-plan period.
   PlanResult plan(const PlanRequest& request, const Hub& hub) override;
-  /// Plans that found no conflict-free path within the bound and fell back to the plain shortest path.
+  /// Plans whose search exhausted its bound and fell back to the plain shortest path.
   long fallbacks() const { return fallbacks_; }
-  /// True if the last plan() fell back to the plain shortest path.
+  /// Plans that were boxed in within the window and took the path with the fewest conflicts.
+  long boxed() const { return boxed_; }
+  /// True if the last plan() was boxed in or fell back (its path may meet others within the window).
   bool fell_back() const { return fell_back_; }
 
  private:
@@ -38,6 +40,7 @@ class WhcaPlanner final : public Planner {
   SearchResult result_;
   long fallbacks_ = 0;
   bool fell_back_ = false;
+  long boxed_ = 0;
 };
 
 /// True if vehicle `self` staying in cell q.to over the step q (times relative to `now`, s) meets another

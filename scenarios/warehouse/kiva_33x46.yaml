@@ -1,0 +1,12 @@
+# The classic 33x46 Kiva warehouse floor of the lifelong MAPF literature: 8 rows of three 10-cell shelf blocks,
+# endpoints on both long sides of every block (480), one-cell aisles, home-station columns on both sides (192).
+# Targets are endpoints; starts are random free cells (200 vehicles do not fit on the 192 home cells).
+map:
+  warehouse: {shelf_rows: 8, blocks: 3, block_length: 10, home_pairs: 2}
+missions: {targets: endpoints, starts: free}
+vehicles: {count: 100}
+planner:
+  name: aha
+  whca: {window: 30, period: 0}
+seed: 1
+duration: 200

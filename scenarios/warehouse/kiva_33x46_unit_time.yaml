@@ -1,0 +1,13 @@
+# kiva_33x46 in unit-time mode: every cell move takes 1/v_max = 1 s and every 90-degree turn 1 s, no acceleration
+# phases (ideal backend only), so missions per second equal the literature's tasks per timestep.
+map:
+  warehouse: {shelf_rows: 8, blocks: 3, block_length: 10, home_pairs: 2}
+missions: {targets: endpoints, starts: free}
+vehicles: {count: 100}
+limits: {v_max: 1, accel: inf}
+dynamics: ideal
+planner:
+  name: whca
+  whca: {window: 30, period: 0}
+seed: 1
+duration: 200

@@ -1,0 +1,8 @@
+# The same 33x46 floor read from an RHCR Kiva map file (kiva_33x46.map, relative to this file), robots starting
+# on the home cells ('r').
+map: {file: kiva_33x46.map}
+missions: {targets: endpoints, starts: homes}
+vehicles: {count: 60}
+planner: {name: aha}
+seed: 1
+duration: 100

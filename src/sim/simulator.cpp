@@ -246,8 +246,10 @@ void Simulator::update_stalls() {
     StallEvent& e = w_.stalls[event];
     for (int u : group) {
       const VehicleState& s = w_.states[u];
-      e.vehicles.push_back(u);
-      e.cells.push_back(grid_.cell_at(s.x, s.y));
+      if (std::find(e.vehicles.begin(), e.vehicles.end(), u) == e.vehicles.end()) {  // a vehicle may rejoin
+        e.vehicles.push_back(u);
+        e.cells.push_back(grid_.cell_at(s.x, s.y));
+      }
       ++e.open;
       w_.vehicles[u].stall_event = event;
     }

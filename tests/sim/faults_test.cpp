@@ -143,3 +143,26 @@ duration: 100
 }
 
 }  // namespace hw
+
+namespace hw {
+
+class RigidFleetUnderFaults : public ::testing::TestWithParam<int> {};
+
+TEST_P(RigidFleetUnderFaults, NoContactsAndNoViolationsWithBox2D) {
+  auto sim = test::sim_from_yaml(std::string("grid: {size: 20}\ndynamics: box2d\nvehicles: {count: ") +
+                                     std::to_string(GetParam()) +
+                                     "}\nseed: 5\nduration: 60\nfaults: {random_failures: {rate: 0.01, duration: 5}, "
+                                     "hub_delay_rounds: 2, lost_grant: 0.2, lost_release: 0.2}\n",
+                                 {{"planner.name", best_planner()}});
+  sim->set_strict(true);
+  ASSERT_NO_THROW(sim->run_until(60.0));
+  const RunSummary s = sim->summary();
+  EXPECT_EQ(s.safety.vehicle_contacts, 0);
+  EXPECT_EQ(s.safety.total(), 0);
+  EXPECT_GT(s.faults_injected, 0);
+  EXPECT_GT(s.missions_completed, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Densities, RigidFleetUnderFaults, ::testing::Values(100, 200));
+
+}  // namespace hw

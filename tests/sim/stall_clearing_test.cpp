@@ -1,0 +1,28 @@
+// The stall detector on the standard scenario: AHA's stall re-planning clears every group it reports.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "src/app/setup.hpp"
+
+namespace hw {
+
+class StallClearing : public ::testing::TestWithParam<int> {};
+
+TEST_P(StallClearing, AhaClearsEveryStalledGroupOnTheDefaultScenario) {
+  const auto path = std::filesystem::path(HIGHWAYS_SOURCE_DIR) / "scenarios" / "default.yaml";
+  const Scenario sc = load_scenario(path.string(), {{"dynamics", "ideal"}, {"planner.name", "aha"},
+                                                    {"seed", std::to_string(GetParam())}});
+  auto sim = make_simulator(sc);
+  sim->run_until(sc.duration);
+  const double limit = 2.0 * sc.monitor.stall_after;  // a group must clear within this long of being reported, s
+  for (const StallEvent& e : sim->world().stalls) {
+    const double end = e.cleared_s < 0 ? sim->world().time : e.cleared_s;
+    EXPECT_LT(end - e.detected_s, limit) << e.vehicles.size() << " vehicles stalled from t=" << e.detected_s
+                                         << " s" << (e.cleared_s < 0 ? " to the end" : "");
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, StallClearing, ::testing::Values(1, 2, 3));
+
+}  // namespace hw

@@ -26,6 +26,10 @@ demo: build
 	@mkdir -p out
 	./$(BUILD)/highways run scenarios/default.yaml --json out/default.json
 	@echo "summary: out/default.json"
+	./$(BUILD)/highways render scenarios/default.yaml --out out/default.mp4 --to 10 --quiet
+	./$(BUILD)/highways render scenarios/default.yaml --highways out/highways.png --quiet
+	@echo "video: out/default.mp4"
+	@echo "highway map: out/highways.png"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

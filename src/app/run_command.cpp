@@ -8,6 +8,7 @@
 #include "src/app/progress.hpp"
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
+#include "src/app/snapshot.hpp"
 #include "src/core/input_error.hpp"
 
 namespace hw {
@@ -19,17 +20,24 @@ struct RunArgs {
   std::string json;
   bool strict = false;
   bool quiet = false;
+  std::string snapshot;  // --snapshot FILE.png
+  double at = -1;        // --at S (-1: the end of the run)
 };
 
 int do_run(const RunArgs& a) {
   Scenario sc = load_with_options(a.scenario, a.opt);
   const std::string json_path = a.json.empty() ? sc.json_out : a.json;
   if (!json_path.empty()) check_writable(json_path, "--json");
+  if (!a.snapshot.empty()) check_snapshot(a.snapshot, a.at, sc.duration);
   auto sim = make_simulator(sc);
   sim->set_strict(a.strict);
   Progress progress("run " + sc.planner.name, sc.duration, "s simulated", !a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (!a.snapshot.empty()) {
+      sim->run_until(snapshot_time(a.at, sc.duration), [&](const Simulator& s) { progress.update(s.world().time); });
+      write_snapshot(*sim, a.snapshot);
+    }
     sim->run_until(sc.duration, [&](const Simulator& s) { progress.update(s.world().time); });
   } catch (const SafetyAbort& e) {
     progress.finish();
@@ -79,6 +87,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--json", args->json, "Write the run JSON to FILE");
   cmd->add_flag("--strict", args->strict, "Abort at the first safety violation (exit 3)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
+  cmd->add_option("--snapshot", args->snapshot, "Write the platform view at --at to FILE.png (1024x1024)");
+  cmd->add_option("--at", args->at, "Snapshot time, s (default: the end of the run)")->check(CLI::NonNegativeNumber);
   cmd->callback([args, &exit_code] { exit_code = do_run(*args); });
 }
 

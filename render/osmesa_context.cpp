@@ -1,0 +1,34 @@
+#include "render/osmesa_context.hpp"
+
+#include <GL/osmesa.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace hw {
+
+struct OsmesaContext::Impl {
+  OSMesaContext ctx = nullptr;
+};
+
+OsmesaContext::OsmesaContext(int width, int height)
+    : impl_(std::make_unique<Impl>()), buffer_(static_cast<std::size_t>(width) * height * 4), width_(width),
+      height_(height) {
+  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  if (!impl_->ctx) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
+  make_current();
+}
+
+OsmesaContext::~OsmesaContext() {
+  if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+}
+
+void OsmesaContext::make_current() {
+  if (OSMesaGetCurrentContext() == impl_->ctx) return;  // re-binding the buffer every frame is expensive
+  if (!OSMesaMakeCurrent(impl_->ctx, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw std::runtime_error("OSMesa: cannot make the context current (" + std::to_string(width_) + "x" +
+                             std::to_string(height_) + ")");
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top row of the picture
+}
+
+}  // namespace hw

@@ -24,6 +24,7 @@ struct Outcome {
 };
 
 Outcome run(const std::string& file, std::vector<Override> o) {
+  o.push_back({"dynamics", "ideal"});  // fast and exact; the files themselves use the default backend
   const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/paper/" + file, o);
   auto sim = make_simulator(sc);
   sim->set_strict(true);

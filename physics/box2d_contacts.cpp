@@ -85,22 +85,29 @@ void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
   seam_.clear();
   if (!grid_.wrap()) return;
   const double l = grid_.size();
+  std::size_t n_lo[2], n_hi[2];
   for (int axis = 0; axis < 2; ++axis) {
-    lo_.assign(static_lo_[axis].begin(), static_lo_[axis].end());
-    hi_.assign(static_hi_[axis].begin(), static_hi_[axis].end());
-    const std::size_t n_lo = lo_.size(), n_hi = hi_.size();
-    for (b2Body* b : bodies) {
-      // Two bodies can touch only if their centres are within reach_ along each axis, so a pair across
-      // the seam has one centre below reach_ and the other above L - reach_.
-      const b2Vec2 p = b->GetPosition();
-      const double c = axis == 0 ? p.x : p.y;
-      if (c < reach_) lo_.push_back(b);
-      if (c > l - reach_) hi_.push_back(b);
-    }
-    // Obstacles (first n_lo / n_hi entries) never move: skip obstacle-obstacle pairs.
-    for (std::size_t i = 0; i < lo_.size(); ++i)
-      for (std::size_t k = (i < n_lo ? n_hi : 0); k < hi_.size(); ++k)
-        if (lo_[i] != hi_[k]) test_pair(lo_[i], hi_[k], axis == 0);
+    lo_[axis].assign(static_lo_[axis].begin(), static_lo_[axis].end());
+    hi_[axis].assign(static_hi_[axis].begin(), static_hi_[axis].end());
+    n_lo[axis] = lo_[axis].size();
+    n_hi[axis] = hi_[axis].size();
+  }
+  // Two bodies can touch only if their centres are within reach_ along each axis, so a pair across the
+  // seam has one centre below reach_ and the other above L - reach_. One pass over the bodies for both axes.
+  for (b2Body* b : bodies) {
+    const b2Vec2 p = b->GetPosition();
+    if (p.x < reach_) lo_[0].push_back(b);
+    if (p.x > l - reach_) hi_[0].push_back(b);
+    if (p.y < reach_) lo_[1].push_back(b);
+    if (p.y > l - reach_) hi_[1].push_back(b);
+  }
+  for (int axis = 0; axis < 2; ++axis) {
+    const auto& lo = lo_[axis];
+    const auto& hi = hi_[axis];
+    // Obstacles (the first n_lo / n_hi entries) never move: skip obstacle-obstacle pairs.
+    for (std::size_t i = 0; i < lo.size(); ++i)
+      for (std::size_t k = (i < n_lo[axis] ? n_hi[axis] : 0); k < hi.size(); ++k)
+        if (lo[i] != hi[k]) test_pair(lo[i], hi[k], axis == 0);
   }
 }
 

@@ -53,7 +53,7 @@ class Box2dContactMonitor final : public b2ContactListener {
   std::vector<std::uint64_t> seam_;   // pairs touching across the seam (this step's scan)
   std::vector<std::uint64_t> now_;
   std::vector<std::uint64_t> prev_;
-  std::vector<b2Body*> lo_, hi_;
+  std::vector<b2Body*> lo_[2], hi_[2];                // bodies near the low / high edge, per axis
   std::vector<b2Body*> static_lo_[2], static_hi_[2];  // obstacles near the low / high edge, per axis
   long contacts_ = 0;
   long obstacle_contacts_ = 0;

@@ -20,7 +20,10 @@ struct TrackingGains {
 /// `rate_next` = its mean rate over the coming step; `rate` = the body's rate (Box2D: its mean over the step
 /// just done, since the integrator is symplectic Euler). With zero error the body reproduces the reference
 /// exactly at every step end.
-double tracking_accel(double err, double rate_prev, double rate_next, double rate, double dt, double kp, double kd,
-                      double limit);
+inline double tracking_accel(double err, double rate_prev, double rate_next, double rate, double dt, double kp,
+                             double kd, double limit) {
+  const double a = (rate_next - rate_prev) / dt + kp * err + kd * (rate_prev - rate);
+  return a < -limit ? -limit : (a > limit ? limit : a);
+}
 
 }  // namespace hw

@@ -23,9 +23,11 @@ OsmesaContext::~OsmesaContext() {
   if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
 }
 
-void OsmesaContext::make_current() {
-  if (OSMesaGetCurrentContext() == impl_->ctx) return;  // re-binding the buffer every frame is expensive
-  if (!OSMesaMakeCurrent(impl_->ctx, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+void OsmesaContext::make_current(std::uint8_t* target) {
+  std::uint8_t* buf = target ? target : buffer_.data();
+  if (OSMesaGetCurrentContext() == impl_->ctx && bound_ == buf) return;  // re-binding every frame is expensive
+  bound_ = buf;
+  if (!OSMesaMakeCurrent(impl_->ctx, buf, GL_UNSIGNED_BYTE, width_, height_))
     throw std::runtime_error("OSMesa: cannot make the context current (" + std::to_string(width_) + "x" +
                              std::to_string(height_) + ")");
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top row of the picture

@@ -15,9 +15,10 @@ class OsmesaContext {
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
-  /// Makes this context current on the calling thread.
-  void make_current();
-  /// The colour buffer (valid after glFinish), width*height*4 bytes, top row first.
+  /// Makes this context current on the calling thread, rendering into `target` (width*height*4 bytes, top row
+  /// first; valid after glFinish) or, when null, into the context's own buffer.
+  void make_current(std::uint8_t* target = nullptr);
+  /// The context's own colour buffer (used when make_current() was given no target).
   const std::vector<std::uint8_t>& pixels() const { return buffer_; }
   /// Width, pixels.
   int width() const { return width_; }
@@ -30,6 +31,7 @@ class OsmesaContext {
   std::vector<std::uint8_t> buffer_;
   int width_;
   int height_;
+  std::uint8_t* bound_ = nullptr;
 };
 
 }  // namespace hw

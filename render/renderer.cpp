@@ -118,6 +118,7 @@ Renderer::Renderer(int width, int height) : width_(width), height_(height), ctx_
   if (width <= 0 || height <= 0) throw std::runtime_error("renderer: size must be positive");
   image_.width = width;
   image_.height = height;
+  image_.rgba.assign(static_cast<std::size_t>(width) * height * 4, 0);  // GL renders straight into this buffer
 }
 
 Renderer::~Renderer() = default;
@@ -171,16 +172,52 @@ void Renderer::build(const SceneView& view, const FrameLayout& l) {
       });
   }
   {
+    // Widths in whole pixels (at least 1.5 px); runs of cells joined along a row (column) with one width become
+    // one rectangle, so a lane costs two triangles, not two per cell.
+    widths_.assign(M, 0.0);
+    for (int c = 0; c < M; ++c)
+      if (halfedges_[c]) {
+        const double w = std::clamp(kWidthPerTrajectory * counts_[c], 0.0, kMaxTrajectoryWidth) * l.cell;
+        widths_[c] = std::max(1.5, std::round(w)) / l.cell;
+      }
     WorldBatch<Vertex> net(world_, l, false);
-    for (int c = 0; c < M; ++c) {
-      if (!halfedges_[c]) continue;
-      const double h = std::clamp(kWidthPerTrajectory * counts_[c], 1.5 * px1, kMaxTrajectoryWidth) / 2;
-      const double cx = c % W + 0.5, cy = c / W + 0.5;
-      const std::uint8_t e = halfedges_[c];
-      if (e & 1) net.rect(cx - h, cy - h, cx + 0.5, cy + h, kTrajectory);
-      if (e & 2) net.rect(cx - 0.5, cy - h, cx + h, cy + h, kTrajectory);
-      if (e & 4) net.rect(cx - h, cy - h, cx + h, cy + 0.5, kTrajectory);
-      if (e & 8) net.rect(cx - h, cy - 0.5, cx + h, cy + h, kTrajectory);
+    for (int pass = 0; pass < 2; ++pass) {  // 0: horizontal spans (E/W), 1: vertical spans (N/S)
+      const int lines = pass == 0 ? H : W, along = pass == 0 ? W : H;
+      const std::uint8_t lo_bit = pass == 0 ? 2 : 8, hi_bit = pass == 0 ? 1 : 4;
+      for (int a = 0; a < lines; ++a) {
+        bool open = false;
+        double start = 0, end = 0, width = 0;
+        auto flush = [&] {
+          if (!open) return;
+          const double h = width / 2, mid = a + 0.5;
+          if (pass == 0)
+            net.rect(start, mid - h, end, mid + h, kTrajectory);
+          else
+            net.rect(mid - h, start, mid + h, end, kTrajectory);
+          open = false;
+        };
+        for (int k = 0; k < along; ++k) {
+          const int c = pass == 0 ? a * W + k : k * W + a;
+          const std::uint8_t e = halfedges_[c];
+          if (!(e & (lo_bit | hi_bit))) {
+            flush();
+            continue;
+          }
+          const double h = widths_[c] / 2, centre = k + 0.5;
+          const double s0 = (e & lo_bit) ? k : centre - h, s1 = (e & hi_bit) ? k + 1.0 : centre + h;
+          if (open && end == k && s0 == k && width == widths_[c]) {
+            end = s1;  // continues the run
+          } else {
+            flush();
+            open = true;
+            start = s0;
+            end = s1;
+            width = widths_[c];
+          }
+          if (!(e & hi_bit)) flush();
+        }
+        flush();
+      }
     }
     net.end();
   }
@@ -293,7 +330,7 @@ void Renderer::flush(const std::vector<Vertex>& v, std::size_t first, std::size_
 const Image& Renderer::draw(const SceneView& view) {
   const FrameLayout l = layout(view);
   build(view, l);
-  ctx_.make_current();
+  ctx_.make_current(image_.rgba.data());
   glViewport(0, 0, width_, height_);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
@@ -319,8 +356,6 @@ const Image& Renderer::draw(const SceneView& view) {
   glDisable(GL_SCISSOR_TEST);
   flush(overlay_, 0, overlay_.size());
   glFinish();
-  const auto& px = ctx_.pixels();
-  image_.rgba.assign(px.begin(), px.end());
   return image_;
 }
 

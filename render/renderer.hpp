@@ -65,6 +65,7 @@ class Renderer {
   std::size_t split2_ = 0;
   std::vector<int> counts_;      // trajectories through each cell
   std::vector<int> stamp_;       // last polyline that counted a cell
+  std::vector<double> widths_;   // per cell: trajectory line width, cells
   std::vector<std::uint8_t> halfedges_;  // per cell: half-edges used by trajectories (1 E, 2 W, 4 N, 8 S)
 };
 

@@ -47,7 +47,7 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double fps)
   std::signal(SIGPIPE, SIG_IGN);  // a dying ffmpeg must give a write error, not kill us
   std::ostringstream cmd;
   cmd << shell_quote(ffmpeg) << " -nostdin -y -loglevel error -f rawvideo -pix_fmt rgba -s " << width << "x" << height
-      << " -r " << fps << " -i - -c:v libx264 -preset veryfast -crf 23 -pix_fmt yuv420p -movflags +faststart -f mp4 "
+      << " -r " << fps << " -i - -c:v libx264 -preset superfast -crf 23 -pix_fmt yuv420p -movflags +faststart -f mp4 "
       << shell_quote(part_);
   pipe_ = ::popen(cmd.str().c_str(), "w");
   if (!pipe_) throw std::runtime_error("cannot start ffmpeg");

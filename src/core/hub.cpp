@@ -26,6 +26,7 @@ int Hub::request(int v, std::span<const int> path) {
     owner_[c] = v;
     reserved_[v].push_back(c);
     ++held;
+    ++version_;
   }
   return held;
 }
@@ -35,6 +36,7 @@ void Hub::release_except(int v, std::span<const int> keep) {
   auto it = std::remove_if(mine.begin(), mine.end(), [&](int c) {
     if (std::find(keep.begin(), keep.end(), c) != keep.end()) return false;
     owner_[c] = -1;
+    ++version_;
     return true;
   });
   mine.erase(it, mine.end());

@@ -32,6 +32,8 @@ class Hub {
   int request(int v, std::span<const int> path);
   /// Releases every cell of v that `keep` does not name.
   void release_except(int v, std::span<const int> keep);
+  /// Counter that changes whenever any reservation is granted or released (for caches of reservation state).
+  std::uint64_t version() const { return version_; }
 
   /// Publishes v's trajectory (replacing the previous one) and updates the space-time index.
   void publish(int v, Trajectory tr);
@@ -65,6 +67,7 @@ class Hub {
   std::vector<int> occupant_cells_;
   std::vector<double> congestion_;
   double now_ = 0.0;
+  std::uint64_t version_ = 0;
 };
 
 }  // namespace hw

@@ -35,9 +35,14 @@ class SafetyMonitor {
   const Grid* grid_;
   Footprint fp_;
   Limits lim_;
-  std::vector<int> seen_;  // per cell: last vehicle+1 seen this step
-  std::vector<long> seen_step_;
-  long step_ = 0;
+  std::vector<int> seen_;        // per cell: the vehicle whose list names it (as of the last rebuild)
+  std::vector<long> seen_step_;  // per cell: rebuild in which seen_ was written
+  long step_ = 0;                // rebuilds of the map (reservations change only when the hub's version does)
+  std::uint64_t hub_version_ = ~0ull;
+  long overlaps_ = 0;            // I1 conflicts found at the last rebuild
+  std::string overlap_text_;     // description of the first of them
+  std::vector<VehicleState> last_;     // poses at the last check
+  std::vector<std::uint8_t> last_ok_;  // I2 and I3 held at the last check (bit 0: I2, bit 1: I3)
   std::vector<int> cells_;
 };
 

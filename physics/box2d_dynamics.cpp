@@ -8,6 +8,7 @@
 
 #include "physics/box2d_contacts.hpp"
 #include "physics/ideal_dynamics.hpp"
+#include "src/core/input_error.hpp"
 
 namespace hw {
 namespace {
@@ -36,10 +37,10 @@ struct FastDelta {
 
 const std::vector<ParamSpec>& box2d_param_specs() {
   static const std::vector<ParamSpec> specs = {
-      {"pos_gain", 400.0, 0.0, 1e5, "kp: feedback on the position error along each axis, 1/s^2"},
-      {"vel_gain", 40.0, 0.0, 1e4, "kd: feedback on the velocity error along each axis, 1/s"},
-      {"heading_gain", 400.0, 0.0, 1e5, "feedback on the heading error, 1/s^2"},
-      {"heading_rate_gain", 40.0, 0.0, 1e4, "feedback on the rotational speed error, 1/s"},
+      {"pos_gain", 400.0, 0.0, 1e6, "kp: feedback on the position error along each axis, 1/s^2 (default 4e-2/dt^2)"},
+      {"vel_gain", 40.0, 0.0, 1e4, "kd: feedback on the velocity error along each axis, 1/s (default 0.4/dt)"},
+      {"heading_gain", 400.0, 0.0, 1e6, "feedback on the heading error, 1/s^2 (default 4e-2/dt^2)"},
+      {"heading_rate_gain", 40.0, 0.0, 1e4, "feedback on the rotational speed error, 1/s (default 0.4/dt)"},
       {"force_margin", 0.25, 0.0, 10.0,
        "saturation: |F| <= m*u_max*(1+margin) per axis, |torque| <= I*alpha_max*(1+margin), fraction"},
       {"velocity_iterations", 8.0, 1.0, 100.0, "Box2D velocity solver iterations per step"},
@@ -70,6 +71,9 @@ struct TrackState {
   double ax = 0.0;      // commanded x acceleration of the last step, cells/s^2
   double ay = 0.0;      // commanded y acceleration, cells/s^2
   double alpha = 0.0;   // commanded rotational acceleration, rad/s^2
+  double cx = 0.0;      // reference's end-of-step minus mean x rate over the last step, cells/s
+  double cy = 0.0;      // the same along y, cells/s
+  double cth = 0.0;     // the same for the heading, rad/s
 };
 
 struct Box2dDynamics::Impl {
@@ -89,11 +93,32 @@ Box2dDynamics::Box2dDynamics(const DynamicsDef& def, const ParamSet& params) : i
   params.check_known(sp, "'physics' for the box2d backend");
   impl_->def = def;
   TrackingGains& g = impl_->gains;
-  g.pos_gain = params.get(sp[0]);
-  g.vel_gain = params.get(sp[1]);
-  g.heading_gain = params.get(sp[2]);
-  g.heading_rate_gain = params.get(sp[3]);
+  // Defaults scale with the step so that the discrete closed loop keeps the same poles per step (0.87, 0.69)
+  // at any dt: kp = 0.04/dt^2, kd = 0.4/dt (400 and 40 at dt = 0.01).
+  const double dt = def.dt;
+  auto gain = [&](const ParamSpec& spec, double scaled_default) {
+    return params.values.count(spec.key) ? params.get(spec) : scaled_default;
+  };
+  g.pos_gain = gain(sp[0], sp[0].def * (0.01 * 0.01) / (dt * dt));
+  g.vel_gain = gain(sp[1], sp[1].def * 0.01 / dt);
+  g.heading_gain = gain(sp[2], sp[2].def * (0.01 * 0.01) / (dt * dt));
+  g.heading_rate_gain = gain(sp[3], sp[3].def * 0.01 / dt);
   g.margin = params.get(sp[4]);
+  // Symplectic Euler with this PD law is stable iff kd*dt < 2 and kp*dt^2 + 2*kd*dt < 4 (Jury test).
+  for (int k = 0; k < 2; ++k) {
+    const double kp = k == 0 ? g.pos_gain : g.heading_gain;
+    const double kd = k == 0 ? g.vel_gain : g.heading_rate_gain;
+    if (kd * dt >= 2.0 || kp * dt * dt + 2.0 * kd * dt >= 4.0) {
+      const ParamSpec& key = sp[k == 0 ? 0 : 2];
+      const auto it = params.values.find(key.key);
+      const int line = it == params.values.end() ? 0 : it->second.line;
+      const int col = it == params.values.end() ? 0 : it->second.col;
+      throw InputError(params.file, line, col,
+                       std::string("box2d: gains '") + key.key + "'/'" + sp[k == 0 ? 1 : 3].key +
+                           "' make the tracking loop unstable at dt = " + std::to_string(dt) +
+                           " s (need kd*dt < 2 and kp*dt^2 + 2*kd*dt < 4)");
+    }
+  }
   impl_->velocity_iterations = static_cast<int>(params.get(sp[5]));
   impl_->position_iterations = static_cast<int>(params.get(sp[6]));
 }
@@ -197,6 +222,10 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     t.rx = nx;
     t.ry = ny;
     t.rth = nth;
+    const bool ref_x = orient_of(t.ref.theta) == Orient::H;
+    t.cx = (ref_x ? t.ref.v : 0.0) - nx;
+    t.cy = (ref_x ? 0.0 : t.ref.v) - ny;
+    t.cth = t.ref.omega - nth;
     peak = std::max(peak, std::max(std::abs(t.ax), std::abs(t.ay)) / lim.u_max);
     const double mass = b->GetMass();
     b->ApplyForceToCenter(b2Vec2(static_cast<float>(mass * t.ax), static_cast<float>(mass * t.ay)), false);
@@ -228,11 +257,12 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     s.x = p.x;
     s.y = p.y;
     s.theta = b->GetAngle();
-    // Box2D's velocity is the mean over the step (symplectic Euler); the constant-acceleration motion with
-    // that displacement ends the step at v + a*dt/2, which is what the rest of the simulator compares.
+    // Box2D's velocity is the mean over the step (symplectic Euler). The speed reported for the end of the step
+    // adds what the commanded profile adds within the step (its end-of-step minus its mean rate: a*dt/2 under
+    // constant acceleration, exactly -mean when it comes to rest inside the step).
     const bool along_x = orient_of(s.theta) == Orient::H;
-    s.v = deadband(along_x ? vel.x + 0.5 * t.ax * dt : vel.y + 0.5 * t.ay * dt);
-    s.omega = deadband(b->GetAngularVelocity() + 0.5 * t.alpha * dt);
+    s.v = deadband(along_x ? vel.x + t.cx : vel.y + t.cy);
+    s.omega = deadband(b->GetAngularVelocity() + t.cth);
   }
 }
 

@@ -129,6 +129,11 @@ int do_track(const TrackArgs& a) {
   if (!a.plot.empty() && !std::filesystem::is_directory(a.plot))
     throw InputError("--plot", 0, 0, "directory '" + a.plot + "' does not exist");
   const ParamSet params = physics_params(a.physics);
+  {
+    DynamicsDef probe;  // bad --physics values fail here, before any output
+    probe.dt = a.dt;
+    make_dynamics("box2d", probe, params, "--physics");
+  }
   std::vector<TrackMetrics> all;
   std::printf("%-12s %12s %14s %12s %14s %10s\n", "maneuver", "max_pos_err", "max_heading_deg", "arrival_dt_s",
               "rms_speed_err", "ideal_s");

@@ -63,6 +63,23 @@ TEST(TrackManeuvers, Box2dMeetsTheAccuracyTargetsOnEveryManeuver) {
   }
 }
 
+TEST(TrackManeuvers, ArrivalMatchesAtOtherStepsToo) {
+  // Profiles that come to rest inside a step (late_grant at dt = 0.02 arrives at 8.26 s) must be detected in
+  // the same step as the ideal backend: the reported end-of-step speed is 0 there, not the step's mean speed.
+  for (double dt : {0.02, 0.05}) {
+    for (const Maneuver& m : track_maneuvers()) {
+      DynamicsDef def;
+      def.grid = Grid(m.grid_size, true);
+      def.dt = dt;
+      auto ideal = make_dynamics("ideal", def, ParamSet{});
+      auto box = make_dynamics("box2d", def, ParamSet{});
+      const TrackMetrics r = compare_traces(m.name, def.grid, drive_maneuver(m, *ideal, dt), drive_maneuver(m, *box, dt));
+      EXPECT_LE(std::abs(r.arrival_dt_s), 1e-9) << m.name << " dt " << dt;
+      EXPECT_LE(r.max_pos_err, 0.01) << m.name << " dt " << dt;
+    }
+  }
+}
+
 TEST(TrackManeuvers, ComparisonMeasuresWrapAwareErrorsAndArrivalShift) {
   TrackTrace a, b;
   for (int k = 0; k <= 10; ++k) {

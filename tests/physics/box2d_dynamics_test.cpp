@@ -202,6 +202,12 @@ TEST(Box2dDynamics, RejectsUnknownParametersAndStepsBox2dWouldClamp) {
   p.values.clear();
   p.values["force_margin"] = {-1.0, 5, 3};
   EXPECT_THROW(make_dynamics("box2d", def, p), InputError);
+  p.values.clear();
+  p.values["vel_gain"] = {250.0, 6, 3};  // kd*dt = 2.5: the discrete loop diverges
+  EXPECT_THROW(make_dynamics("box2d", def, p), InputError);
+  def.dt = 0.05;  // the default gains scale with dt and stay stable
+  EXPECT_NO_THROW(make_dynamics("box2d", def, ParamSet{}));
+  def.dt = 0.01;
   def.limits.v_max = 200.0;  // 2 cells per step at dt = 0.01
   EXPECT_THROW(make_dynamics("box2d", def, ParamSet{}), InputError);
   EXPECT_NE(box2d_def_problem(def), "");

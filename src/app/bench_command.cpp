@@ -225,7 +225,7 @@ int do_bench(const BenchArgs& a) {
     def.title = "highways bench: cost against fleet size (density " + fixed(a.series_density, 2) + ", " +
                 fixed(a.series_duration, 0) + " s simulated)";
     def.xlabel = "vehicles (grid 20x20 ... at fixed density)";
-    def.ylabel = "wall time per simulated second, s";
+    def.ylabel = "CPU time per simulated second, s";
     def.logx = def.logy = true;
     std::map<std::string, std::size_t> line_of;
     for (const auto& r : out["series"]) {
@@ -236,7 +236,7 @@ int do_bench(const BenchArgs& a) {
       }
       PlotLine& l = def.lines[line_of[name]];
       l.x.push_back(r["vehicles"].get<double>());
-      l.y.push_back(r["wall_time_s"].get<double>() / std::max(1e-9, r["sim_time_s"].get<double>()));
+      l.y.push_back(r["cpu_time_s"].get<double>() / std::max(1e-9, r["sim_time_s"].get<double>()));
     }
     std::string err;
     if (!write_plot_png(def, png_path, err)) std::cerr << "highways: warning: no plot " << png_path << ": " << err << "\n";

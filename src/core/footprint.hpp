@@ -31,8 +31,8 @@ inline CellBox footprint_box(const Footprint& fp, double x, double y, double the
   }
   const double hx = 0.5 * fp.length * c + 0.5 * fp.width * s;
   const double hy = 0.5 * fp.length * s + 0.5 * fp.width * c;
-  return {static_cast<int>(std::floor(x - hx + kSlack)), static_cast<int>(std::floor(x + hx - kSlack)),
-          static_cast<int>(std::floor(y - hy + kSlack)), static_cast<int>(std::floor(y + hy - kSlack))};
+  return {floor_int(x - hx + kSlack), floor_int(x + hx - kSlack), floor_int(y - hy + kSlack),
+          floor_int(y + hy - kSlack)};
 }
 
 /// Dense index of unwrapped cell (i, j): wrapped on a torus; -1 if off a bounded grid.

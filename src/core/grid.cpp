@@ -101,8 +101,8 @@ double Grid::wrap_coord(double x) const {
 }
 
 Cell Grid::cell_at(double x, double y) const {
-  int i = static_cast<int>(std::floor(wrap_coord(x)));
-  int j = static_cast<int>(std::floor(wrap_coord(y)));
+  int i = floor_int(wrap_coord(x));
+  int j = floor_int(wrap_coord(y));
   if (wrap_) {
     i = wrap_int(i, size_);
     j = wrap_int(j, size_);

@@ -6,6 +6,12 @@
 
 namespace hw {
 
+/// floor(v) as an int, exact for |v| < 2^31; much cheaper than std::floor on x86-64 without SSE4.1.
+inline int floor_int(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < static_cast<double>(i) ? 1 : 0);
+}
+
 /// Integer cell coordinates (i = column along x, j = row along y), in cells.
 struct Cell {
   int i = 0;  ///< column index, cells

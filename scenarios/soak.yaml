@@ -3,7 +3,9 @@
 grid: {size: 20}
 vehicles: {count: 200}
 dynamics: box2d
-planner: {name: aha}
+# replan_after 1 s: with AHA's default of 3 s a fault-free fleet at density 0.5 slowly gridlocks over half an
+# hour (missions per minute fall from ~200 to ~15); re-planning after 1 s keeps ~230 per minute (ideal dynamics).
+planner: {name: aha, replan_after: 1}
 faults:
   random_failures: {rate: 0.002, duration: 20}
   failures:

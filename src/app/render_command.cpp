@@ -219,11 +219,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--highways", args->highways, "Write the highway map of the last --window seconds to FILE.png");
   cmd->add_option("--window", args->window, "Highway-map window, s (default: all of --from..--to)");
   cmd->add_option("--highways-series", args->series, "Write one highway map per --window to DIR/highways_NNN.png");
-  cmd->add_option("--planner", args->opt.planner, "Planner (overrides planner.name)");
-  cmd->add_option("--dynamics", args->opt.dynamics, "Dynamics backend (overrides dynamics)");
-  cmd->add_option("--vehicles", args->opt.vehicles, "Number of vehicles (random starts)");
-  cmd->add_option("--seed", args->opt.seed, "Random seed");
-  cmd->add_option("--set", args->opt.sets, "Override any scenario key: --set dotted.key=value (repeatable)");
+  add_scenario_options(cmd, args->opt, /*with_duration=*/false);  // --from/--to bound a render
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->callback([args, &exit_code] { exit_code = do_render(*args); });
 }

@@ -78,12 +78,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate one scenario and report speed, missions and safety");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  cmd->add_option("--planner", args->opt.planner, "Planner (astar, myopic, rba, fha, aha, ...)");
-  cmd->add_option("--dynamics", args->opt.dynamics, "Dynamics backend (ideal, box2d)");
-  cmd->add_option("--vehicles", args->opt.vehicles, "Number of vehicles (random starts)");
-  cmd->add_option("--duration", args->opt.duration, "Simulated time, s");
-  cmd->add_option("--seed", args->opt.seed, "Random seed");
-  cmd->add_option("--set", args->opt.sets, "Override any scenario key: --set dotted.key=value (repeatable)");
+  add_scenario_options(cmd, args->opt);
   cmd->add_option("--json", args->json, "Write the run JSON to FILE");
   cmd->add_flag("--strict", args->strict, "Abort at the first safety violation (exit 3)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");

@@ -5,6 +5,15 @@
 
 namespace hw {
 
+void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_duration) {
+  cmd->add_option("--planner", o.planner, "Planner (overrides planner.name): astar, myopic, rba, fha, aha, whca");
+  cmd->add_option("--dynamics", o.dynamics, "Dynamics backend (overrides dynamics): ideal, box2d");
+  cmd->add_option("--vehicles", o.vehicles, "Number of vehicles with random starts (overrides vehicles.count)");
+  if (with_duration) cmd->add_option("--duration", o.duration, "Simulated time, s (overrides duration)");
+  cmd->add_option("--seed", o.seed, "Random seed (overrides seed)");
+  cmd->add_option("--set", o.sets, "Override any scenario key: --set dotted.key=value (repeatable)");
+}
+
 std::vector<Override> overrides_of(const RunOptions& o) {
   std::vector<Override> out;
   if (!o.planner.empty()) out.push_back({"planner.name", o.planner});

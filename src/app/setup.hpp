@@ -1,5 +1,6 @@
 #pragma once
 /// \file Builds a ready-to-run Simulator from a scenario: planner and dynamics from their factories.
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct RunOptions {
   long long seed = -1;               ///< --seed
   std::vector<std::string> sets;     ///< --set key=value
 };
+
+/// Registers --planner, --dynamics, --vehicles, [--duration,] --seed and --set on a subcommand.
+void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_duration = true);
 
 /// Overrides implied by the options, in the order they apply (named options first, then --set).
 std::vector<Override> overrides_of(const RunOptions& o);

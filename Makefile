@@ -33,12 +33,15 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@# On CI (CI=true) the sanitizer build runs as well: about 15 more minutes on 2 cores.
+	@if [ "$$CI" = "true" ]; then $(MAKE) --no-print-directory sanitize; fi
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, then the whole test suite.
 sanitize: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHIGHWAYS_SANITIZE=ON >/dev/null
 	@cmake --build build-asan -j $(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
 # libFuzzer on the scenario loader and override parser for FUZZ_SECONDS over the seed corpus in tests/fuzz/corpus.

@@ -9,6 +9,9 @@
 namespace hw {
 
 TEST(BenchMemory, PeakFollowsATouchedAllocationAndCanBeReset) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine make peak-RSS figures meaningless";
+#endif
   if (!reset_peak_rss()) GTEST_SKIP() << "/proc/self/clear_refs not writable";
   const double before = peak_rss_mib();
   EXPECT_GT(before, 0.0);

@@ -5,20 +5,14 @@
 #include <algorithm>
 #include <string>
 
-#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
 namespace {
 
-std::string best_planner() {
-  const auto names = planner_names();
-  return std::find(names.begin(), names.end(), "aha") != names.end() ? "aha" : "astar";
-}
-
 void run_fleet(int vehicles) {
   const std::string yaml = "grid: {size: 20, wrap: true}\nvehicles: {count: " + std::to_string(vehicles) +
-                           "}\ndynamics: box2d\nplanner: {name: " + best_planner() + "}\nseed: 7\nduration: 200\n";
+                           "}\ndynamics: box2d\nplanner: {name: aha}\nseed: 7\nduration: 200\n";
   const Scenario sc = parse_scenario(yaml, "fleet.yaml");
   auto sim = make_simulator(sc);
   ASSERT_EQ(sim->dynamics().name(), "box2d");

@@ -5,20 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planning/planner_factory.hpp"
 #include "src/core/input_error.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
 namespace hw {
 namespace {
 
-/// The strongest planner available (the paper's AHA once it exists).
-std::string best_planner() {
-  const auto names = planner_names();
-  for (const char* p : {"aha", "rba", "astar"})
-    if (std::find(names.begin(), names.end(), p) != names.end()) return p;
-  return "astar";
-}
+/// The planner the fleets run under faults: the paper's AHA.
+constexpr const char* kPlanner = "aha";
 
 struct FaultCase {
   const char* name;
@@ -34,7 +28,7 @@ TEST_P(FleetUnderFaults, InvariantsHoldAndMissionsContinue) {
   const auto& [fc, vehicles] = GetParam();
   auto sim = test::sim_from_yaml(std::string("grid: {size: 20}\ndynamics: ideal\nvehicles: {count: ") +
                                      std::to_string(vehicles) + "}\nseed: 3\nduration: 120\nfaults: " + fc.faults + "\n",
-                                 {{"planner.name", best_planner()}});
+                                 {{"planner.name", kPlanner}});
   sim->set_strict(true);
   ASSERT_NO_THROW(sim->run_until(60.0));
   const long before = sim->summary().missions_completed;
@@ -153,7 +147,7 @@ TEST_P(RigidFleetUnderFaults, NoContactsAndNoViolationsWithBox2D) {
                                      std::to_string(GetParam()) +
                                      "}\nseed: 5\nduration: 60\nfaults: {random_failures: {rate: 0.01, duration: 5}, "
                                      "hub_delay_rounds: 2, lost_grant: 0.2, lost_release: 0.2}\n",
-                                 {{"planner.name", best_planner()}});
+                                 {{"planner.name", kPlanner}});
   sim->set_strict(true);
   ASSERT_NO_THROW(sim->run_until(60.0));
   const RunSummary s = sim->summary();

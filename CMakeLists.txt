@@ -32,9 +32,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(benchmark CONFIG)
 
-# Warnings for our own code only.
-# -Wno-restrict: GCC 12 reports false positives on std::string concatenation (GCC bug 105329).
-set(HIGHWAYS_WARNINGS -Wall -Wextra -Werror -Wno-restrict)
+# Warnings for our own code only, fitted to the compiler (the fuzz build uses clang, the normal build GCC).
+# -Wno-restrict (GCC only; clang rejects it under -Werror): GCC 12 reports false positives on std::string
+# concatenation (GCC bug 105329).
+set(HIGHWAYS_WARNINGS -Wall -Wextra -Werror $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 function(highways_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

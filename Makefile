@@ -51,7 +51,7 @@ fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHIGHWAYS_FUZZ=ON >/dev/null
 	@cmake --build build-fuzz --target scenario_fuzz -j $(JOBS)
 	@mkdir -p build-fuzz/corpus build-fuzz/artifacts
-	./build-fuzz/tests/fuzz/scenario_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
+	./build-fuzz/tests/fuzz/scenario_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
 	  -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus tests/fuzz/corpus
 	@echo "fuzz: no crash in $(FUZZ_SECONDS) s; copy any file from build-fuzz/artifacts/ to tests/fuzz/regressions/"
 

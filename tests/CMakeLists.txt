@@ -23,3 +23,12 @@ if(benchmark_FOUND)
   target_compile_options(plan_bench PRIVATE ${HIGHWAYS_WARNINGS})
   target_link_libraries(plan_bench PRIVATE highways_app benchmark::benchmark)
 endif()
+
+# Documentation: every relative link (and #anchor) in README.md and docs/*.md resolves. The fixture holds one
+# broken link, which the checker must report, so the checker itself can fail.
+add_test(NAME docs.links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.sh
+  ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs)
+add_test(NAME docs.links_detect_broken COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_links.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/docs/broken_fixture/page.md)
+set_tests_properties(docs.links_detect_broken PROPERTIES
+  PASS_REGULAR_EXPRESSION "page.md:4: broken link missing_page.md .*1 of 3 relative links are broken")

@@ -1,5 +1,5 @@
 #pragma once
-/// \file The run JSON: one object per run with the fields documented in README ("Output: run JSON").
+/// \file The run JSON: one object per run with the fields documented in docs/cli.md ("Output: run JSON").
 #include <nlohmann/json.hpp>
 #include <string>
 

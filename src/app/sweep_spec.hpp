@@ -21,7 +21,7 @@ struct SweepAxis {
 struct PlotSpec {
   std::string x = "vehicles";              ///< x axis column
   std::vector<std::string> y = {"avg_speed"};  ///< one PNG per column
-  std::vector<std::string> series;         ///< columns that tell the lines apart (empty: derived, see README)
+  std::vector<std::string> series;         ///< columns that tell the lines apart (empty: derived, see docs/experiments.md)
 };
 
 /// A parsed sweep file.

@@ -1,5 +1,5 @@
 // The paper's small scenarios (method.md Sec. 9) through the whole stack: planner, hub, reservations, ideal
-// dynamics. Each test checks the outcome the paper describes, or what our model really does (see README).
+// dynamics. Each test checks the outcome the paper describes, or what our model really does (see docs/planners.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>

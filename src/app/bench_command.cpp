@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include "physics/box2d_alone.hpp"
+#include "physics/box2d_dynamics.hpp"
 #include "physics/dynamics_factory.hpp"
 #include "planning/planner_factory.hpp"
 #include "src/app/bench_memory.hpp"
@@ -46,6 +48,7 @@ struct BenchArgs {
   bool no_series = false;
   bool no_table = false;
   bool quiet = false;
+  bool box2d_alone = false;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -117,6 +120,31 @@ nlohmann::json measure(const Scenario& sc) {
   return j;
 }
 
+/// "Box2D alone" for a box2d row: a bare b2World of the same size, step and iterations (see box2d_alone.hpp),
+/// timed in this thread right after the whole run; adds its CPU real-time factor and the ratio of the two.
+void add_box2d_alone(const Scenario& sc, nlohmann::json& j) {
+  Box2dAloneDef def;
+  def.grid = sc.grid_size;
+  def.boxes = sc.vehicle_count;
+  def.length = sc.footprint.length;
+  def.width = sc.footprint.width;
+  def.dt = sc.dt;
+  def.seed = static_cast<std::uint64_t>(sc.seed);
+  const auto& sp = box2d_param_specs();
+  for (const ParamSpec& spec : sp) {
+    if (std::string(spec.key) == "velocity_iterations") def.velocity_iterations = static_cast<int>(sc.physics.get(spec));
+    if (std::string(spec.key) == "position_iterations") def.position_iterations = static_cast<int>(sc.physics.get(spec));
+  }
+  const double sim = j.at("sim_time_s").get<double>();
+  const double cpu0 = thread_cpu_s();
+  const long steps = box2d_alone_run(def, sim);
+  const double cpu = thread_cpu_s() - cpu0;
+  const double alone = cpu > 0 ? steps * def.dt / cpu : 0.0;
+  j["box2d_alone_cpu_time_s"] = cpu;
+  j["box2d_alone_cpu_realtime_factor"] = alone;
+  j["ratio_to_box2d_alone"] = alone > 0 ? j.at("cpu_realtime_factor").get<double>() / alone : 0.0;
+}
+
 std::string fixed(double v, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
@@ -130,6 +158,9 @@ void log_row(const nlohmann::json& r, bool quiet) {
                r["grid"].get<int>(), r["vehicles"].get<int>(), r["sim_time_s"].get<double>(),
                r["wall_time_s"].get<double>(), r["realtime_factor"].get<double>(), r["cpu_realtime_factor"].get<double>(),
                r["peak_rss_mib"].is_null() ? 0.0 : r["peak_rss_mib"].get<double>());
+  if (r.contains("box2d_alone_cpu_realtime_factor"))
+    std::fprintf(stderr, "bench   Box2D alone: CPU %7.1fx real time; whole run / alone = %.3f\n",
+                 r["box2d_alone_cpu_realtime_factor"].get<double>(), r["ratio_to_box2d_alone"].get<double>());
 }
 
 int do_bench(const BenchArgs& a) {
@@ -183,7 +214,9 @@ int do_bench(const BenchArgs& a) {
   if (!a.no_table) {
     for (const auto& p : planners) {
       for (const auto& d : dyns) {
-        const nlohmann::json r = measure(bench_scenario(a, table_ov(p, d)));
+        const Scenario sc = bench_scenario(a, table_ov(p, d));
+        nlohmann::json r = measure(sc);
+        if (a.box2d_alone && d == "box2d") add_box2d_alone(sc, r);
         log_row(r, a.quiet);
         out["table2"].push_back(r);
       }
@@ -267,6 +300,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-series", a->no_series, "Skip the scaling series");
   cmd->add_flag("--no-table", a->no_table, "Skip the Table 2 runs");
   cmd->add_flag("--quiet", a->quiet, "No per-run lines on stderr");
+  cmd->add_flag("--box2d-alone", a->box2d_alone,
+                "Table box2d rows: also time a bare b2World of the same size (Box2D alone) and report the CPU ratio");
   cmd->callback([a, &exit_code] { exit_code = do_bench(*a); });
 }
 

@@ -31,4 +31,20 @@ TEST(BenchCommand, TinyBenchWritesTableSeriesAndRatios) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(BenchCommand, Box2dAloneIsTimedInTheSameProcessForBox2dRowsOnly) {
+  const auto dir = test::temp_dir("bench_alone");
+  const auto r = test::highways("bench --planners astar --dynamics ideal,box2d --grid 8 --vehicles 6 --duration 2 "
+                                "--no-series --box2d-alone --quiet --json " + (dir / "b.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(dir / "b.json"));
+  ASSERT_EQ(j.at("table2").size(), 2u);
+  EXPECT_FALSE(j.at("table2")[0].contains("ratio_to_box2d_alone"));  // ideal row
+  const auto& b = j.at("table2")[1];
+  ASSERT_TRUE(b.contains("box2d_alone_cpu_realtime_factor"));
+  const double alone = b.at("box2d_alone_cpu_realtime_factor").get<double>();
+  EXPECT_NEAR(alone, 2.0 / b.at("box2d_alone_cpu_time_s").get<double>(), 1e-6 * alone);
+  EXPECT_NEAR(b.at("ratio_to_box2d_alone").get<double>(), b.at("cpu_realtime_factor").get<double>() / alone, 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace hw

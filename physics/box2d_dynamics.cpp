@@ -17,6 +17,16 @@ constexpr double kReportDeadband = 1e-4;  // reported speeds below this are exac
 constexpr float kDensity = 1.0f;          // kg per cell^2 (mass is irrelevant: forces scale with it)
 constexpr float kFriction = 0.3f;         // between vehicles (only matters once they touch)
 
+// A vehicle whose reference rests on its goal is put to sleep (Box2D then neither integrates it nor moves its
+// broad-phase proxy, and the law is not evaluated) once its body is this close to the reference and this slow.
+// The errors are at the float noise of the hold (~1e-6 cells); a sleeping body stays exactly where it is.
+// Box2D wakes it in the step an awake body touches it (island search), and a new goal wakes it here.
+// Box2D's narrow phase skips pairs of two sleeping bodies, so a body with any contact pair (fattened AABBs
+// overlapping, touching or not) stays awake, and none sleeps before the first step has built the pairs: every
+// pair that can start touching then has an awake member, and the touch is counted the step it begins.
+constexpr double kSleepPosTol = 2e-5;  // position error per axis, cells; heading error, rad
+constexpr double kSleepVelTol = 1e-4;  // speed per axis, cells/s; rotational speed, rad/s (= the report deadband)
+
 double deadband(double v) { return std::abs(v) < kReportDeadband ? 0.0 : v; }
 
 /// Grid::delta without fmod, for coordinates in [0, L) (|b - a| < L): the controller calls it 4x per vehicle-step.
@@ -45,6 +55,8 @@ const std::vector<ParamSpec>& box2d_param_specs() {
        "saturation: |F| <= m*u_max*(1+margin) per axis, |torque| <= I*alpha_max*(1+margin), fraction"},
       {"velocity_iterations", 8.0, 1.0, 100.0, "Box2D velocity solver iterations per step"},
       {"position_iterations", 3.0, 1.0, 100.0, "Box2D position solver iterations per step"},
+      {"sleep", 1.0, 0.0, 1.0,
+       "1: a vehicle resting on its goal sleeps (Box2D skips it) until a new goal or a touch wakes it; 0: never"},
   };
   return specs;
 }
@@ -86,6 +98,8 @@ struct Box2dDynamics::Impl {
   std::vector<b2Body*> bodies;     // vehicles, by index
   std::vector<b2Body*> obstacles;  // static boxes of blocked cells
   std::vector<TrackState> track;
+  bool sleep = true;     // vehicles resting on their goal may sleep (parameter "sleep")
+  bool stepped = false;  // the world has been stepped since reset (its contact pairs exist)
 };
 
 Box2dDynamics::Box2dDynamics(const DynamicsDef& def, const ParamSet& params) : impl_(std::make_unique<Impl>()) {
@@ -121,6 +135,7 @@ Box2dDynamics::Box2dDynamics(const DynamicsDef& def, const ParamSet& params) : i
   }
   impl_->velocity_iterations = static_cast<int>(params.get(sp[5]));
   impl_->position_iterations = static_cast<int>(params.get(sp[6]));
+  impl_->sleep = params.get(sp[7]) != 0.0;
 }
 
 Box2dDynamics::~Box2dDynamics() = default;
@@ -130,6 +145,7 @@ void Box2dDynamics::reset(std::span<const VehicleState> initial) {
   m.world.reset();
   m.bodies.clear();
   m.track.clear();
+  m.stepped = false;
   const double skin = b2_polygonRadius;  // Box2D inflates polygons by this: shrink the core box by it
   // The skinned box is the footprint with rounded corners: its AABB half-side never exceeds the half-diagonal.
   m.contacts = std::make_unique<Box2dContactMonitor>(m.def.grid, m.def.footprint.half_diagonal());
@@ -209,7 +225,11 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
                          (goal.kind == MotionGoal::Kind::Hold ||
                           (goal.kind == MotionGoal::Kind::Translate && t.ref.x == goal.x && t.ref.y == goal.y) ||
                           (goal.kind == MotionGoal::Kind::Rotate && t.ref.theta == goal.theta));
-    if (!settled) ideal_advance(grid, lim, goal, dt, t.ref);
+    if (settled && !b->IsAwake()) continue;  // asleep on its goal: nothing to command (see kSleepPosTol)
+    if (!settled) {
+      ideal_advance(grid, lim, goal, dt, t.ref);
+      b->SetAwake(true);  // forces on a sleeping body are ignored
+    }
     const double nx = delta(prev.x, t.ref.x) / dt;
     const double ny = delta(prev.y, t.ref.y) / dt;
     const double nth = (t.ref.theta - prev.theta) / dt;
@@ -227,6 +247,13 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     t.cy = (ref_x ? 0.0 : t.ref.v) - ny;
     t.cth = t.ref.omega - nth;
     peak = std::max(peak, std::max(std::abs(t.ax), std::abs(t.ay)) / lim.u_max);
+    if (settled && m.sleep && m.stepped && b->GetContactList() == nullptr && std::abs(delta(p.x, prev.x)) <= kSleepPosTol && std::abs(delta(p.y, prev.y)) <= kSleepPosTol &&
+        std::abs(prev.theta - b->GetAngle()) <= kSleepPosTol && std::abs(vel.x) <= kSleepVelTol &&
+        std::abs(vel.y) <= kSleepVelTol && std::abs(b->GetAngularVelocity()) <= kSleepVelTol) {
+      b->SetAwake(false);  // zeroes its velocity and forces; the reference's rates are 0 already (settled)
+      continue;
+    }
+    ++awake_body_steps_;
     const double mass = b->GetMass();
     b->ApplyForceToCenter(b2Vec2(static_cast<float>(mass * t.ax), static_cast<float>(mass * t.ay)), false);
     b->ApplyTorque(static_cast<float>(b->GetInertia() * t.alpha), false);
@@ -236,6 +263,7 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
   m.contacts->scan_seam(m.bodies);
   const auto t0 = std::chrono::steady_clock::now();
   m.world->Step(static_cast<float>(dt), m.velocity_iterations, m.position_iterations);
+  m.stepped = true;
   engine_time_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   m.contacts->finish_step();
   // 3. The torus seam (the only teleport; SetTransform keeps the velocities), then read the states back.
@@ -265,6 +293,8 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     s.omega = deadband(b->GetAngularVelocity() + t.cth);
   }
 }
+
+long Box2dDynamics::contact_pairs() const { return impl_->world ? impl_->world->GetContactCount() : 0; }
 
 long Box2dDynamics::vehicle_contacts() const { return impl_->contacts ? impl_->contacts->contacts() : 0; }
 

@@ -45,12 +45,17 @@ class Box2dDynamics final : public Dynamics {
   double engine_time_s() const override { return engine_time_s_; }
   /// Largest force magnitude per axis commanded so far divided by m*u_max (1 + margin at saturation).
   double peak_force_ratio() const { return peak_force_ratio_; }
+  /// Vehicle body-steps that Box2D integrated so far (awake bodies; vehicles resting on their goal sleep).
+  long awake_body_steps() const { return awake_body_steps_; }
+  /// Contact pairs (overlapping fattened AABBs) in Box2D's contact list now, touching or not.
+  long contact_pairs() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double engine_time_s_ = 0.0;
   double peak_force_ratio_ = 0.0;
+  long awake_body_steps_ = 0;
 };
 
 }  // namespace hw

@@ -17,11 +17,15 @@ endfunction()
 foreach(d core planning physics sim render app)
   highways_test_dir(${d})
 endforeach()
-# Google Benchmark microbenchmarks of one plan() call per planner (not part of ctest): tests/plan_bench
+# Google Benchmark microbenchmarks (not part of ctest): one plan() call per planner, tests/plan_bench
 if(benchmark_FOUND)
   add_executable(plan_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/plan_bench.cpp)
   target_compile_options(plan_bench PRIVATE ${HIGHWAYS_WARNINGS})
   target_link_libraries(plan_bench PRIVATE highways_app benchmark::benchmark)
+  # One Box2D backend step and Box2D alone at 625 and 10,000 vehicles: tests/box2d_bench
+  add_executable(box2d_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/box2d_bench.cpp)
+  target_compile_options(box2d_bench PRIVATE ${HIGHWAYS_WARNINGS})
+  target_link_libraries(box2d_bench PRIVATE highways_app benchmark::benchmark)
 endif()
 
 # Documentation: every relative link (and #anchor) in README.md and docs/*.md resolves. The fixture holds one

@@ -78,6 +78,25 @@ TEST(Box2dDynamics, HoldsStillForTenSeconds) {
   EXPECT_EQ(s[0].omega, 0.0);
 }
 
+TEST(Box2dDynamics, AVehicleRestingOnItsGoalSleepsUnlessSleepIsOffAndWakesForANewGoal) {
+  const DynamicsDef def = def_of(20);
+  for (const double sleep : {0.0, 1.0}) {
+    ParamSet p;
+    p.values["sleep"] = {sleep, 0, 0};
+    Box2dDynamics dyn(def, p);
+    std::vector<VehicleState> s(1, VehicleState{5.5, 5.5, 0.0, 0.0, 0.0});
+    dyn.reset(s);
+    std::vector<MotionGoal> g(1, hold(s[0]));
+    for (int k = 0; k < 500; ++k) dyn.step(g, def.dt, s);
+    EXPECT_EQ(dyn.awake_body_steps(), sleep == 0.0 ? 500 : 1) << "sleep " << sleep;
+    EXPECT_NEAR(s[0].x, 5.5, 1e-5);
+    g[0] = translate_x(6.5, 5.5);  // the new goal wakes it: one cell in 2 s as ever
+    int steps = 0;
+    for (; steps < 1000 && !(std::abs(s[0].x - 6.5) <= dyn.arrive_tol() && s[0].v == 0.0); ++steps) dyn.step(g, def.dt, s);
+    EXPECT_EQ(steps, 200) << "sleep " << sleep;
+  }
+}
+
 TEST(Box2dDynamics, AnAbruptHoldIsObeyedOnlyAsFastAsTheSaturatedForceAllows) {
   // The ideal backend stops instantly on a Hold; a rigid body driven by forces cannot: it brakes at the
   // saturation limit m*u_max*(1 + margin), so stopping from v_max takes at least 1/(1.25) s.
@@ -177,6 +196,57 @@ TEST(Box2dContacts, RigidBodiesPushedTogetherDoNotPassThroughEachOther) {
   }
   EXPECT_GE(dyn.vehicle_contacts(), 1);
   EXPECT_GT(min_gap, 0.7 - 0.05);  // centres never closer than one length minus solver slop
+}
+
+// Drives vehicle 1 east into vehicle 0, which holds its cell (and sleeps there: nothing moves it), and returns
+// the first step whose count is 1 and the first step whose start poses overlap (centre gap along x, wrap-aware,
+// at most the footprint length): Box2D's narrow phase and the seam scan both see the poses at the step's start.
+struct FirstTouch {
+  int counted = -1;
+  int overlapping = -1;
+  long contacts_at_end = 0;
+  long awake_before_touch = 0;  // body-steps integrated before the first overlapping step
+};
+
+FirstTouch drive_into_held(const DynamicsDef& def, VehicleState held, VehicleState mover, double target_x) {
+  Box2dDynamics dyn(def, ParamSet{});
+  std::vector<VehicleState> s = {held, mover};
+  dyn.reset(s);
+  const std::vector<MotionGoal> g = {hold(held), translate_x(target_x, mover.y)};
+  FirstTouch r;
+  for (int k = 0; k < 600; ++k) {
+    const double gap = std::abs(def.grid.delta(s[0].x, s[1].x));
+    // No start pose inside the float fuzz of the touching distance (the test's poses are chosen so).
+    EXPECT_GT(std::abs(gap - def.footprint.length), 1e-4) << "step " << k;
+    if (r.overlapping < 0 && gap <= def.footprint.length) {
+      r.overlapping = k;
+      r.awake_before_touch = dyn.awake_body_steps();
+    }
+    dyn.step(g, def.dt, s);
+    if (r.counted < 0 && dyn.vehicle_contacts() > 0) r.counted = k;
+  }
+  r.contacts_at_end = dyn.vehicle_contacts();
+  return r;
+}
+
+TEST(Box2dContacts, ATouchIsCountedInTheStepItBeginsAlsoWhenTheHitVehicleSleeps) {
+  const DynamicsDef def = def_of(20);
+  // Vehicle 1 starts 3 cells west of vehicle 0 and is sent to vehicle 0's place: it runs into it.
+  const FirstTouch r = drive_into_held(def, {5.5, 5.5, 0, 0, 0}, {2.503, 5.5, 0, 0, 0}, 5.503);
+  ASSERT_GT(r.overlapping, 100);  // the held vehicle had time to fall asleep first ...
+  EXPECT_LT(r.awake_before_touch, r.overlapping + 10);  // ... and did: only the mover was integrated
+  EXPECT_EQ(r.counted, r.overlapping);
+  EXPECT_EQ(r.contacts_at_end, 1);  // pressed together from then on: one contact
+}
+
+TEST(Box2dContacts, ATouchAcrossTheSeamIsCountedInTheStepItBegins) {
+  const DynamicsDef def = def_of(20);
+  // Vehicle 0 holds cell (0, 5); vehicle 1 comes from x = 17.5 eastwards across x = 20 into it. The boxes
+  // touch while vehicle 1's centre is still below 20: only the seam scan can see it.
+  const FirstTouch r = drive_into_held(def, {0.5, 5.5, 0, 0, 0}, {17.503, 5.5, 0, 0, 0}, 0.503);
+  ASSERT_GT(r.overlapping, 100);
+  EXPECT_EQ(r.counted, r.overlapping);
+  EXPECT_GE(r.contacts_at_end, 1);
 }
 
 TEST(Box2dContacts, CountsContactsWithObstaclesSeparately) {

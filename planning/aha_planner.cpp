@@ -29,7 +29,10 @@ double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell
       const Encounter e_in = classify_encounter(d_in, s.d);
       if (e_in == Encounter::HeadToHead || (e_in == Encounter::HeadToSide && e == Encounter::HeadToBack)) e = e_in;
     }
-    const double c = e == Encounter::HeadToHead ? p.delta_h : e == Encounter::HeadToSide ? p.delta_s : p.delta_0;
+    const double c = e == Encounter::HeadToHead   ? p.delta_h
+                     : e == Encounter::HeadToSide ? p.delta_s
+                     : e == Encounter::Block      ? p.delta_block
+                                                  : p.delta_0;
     if (s.vehicle != last) {
       sum += worst;
       worst = 0.0;

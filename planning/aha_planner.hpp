@@ -9,7 +9,8 @@ namespace hw {
 /// Parameters of AHA.
 struct AhaParams {
   double delta_h = 8.0;        ///< cost of a predicted head-to-head encounter, s
-  double delta_s = 4.0;        ///< cost of a predicted head-to-side encounter (or with a stationary vehicle), s
+  double delta_s = 4.0;        ///< cost of a predicted head-to-side encounter (perpendicular crossing), s
+  double delta_block = 4.0;    ///< cost of a predicted encounter where either vehicle stands, waits or turns, s
   double delta_0 = 0.0;        ///< cost of a predicted head-to-back encounter (following), s
   double time_tol = 0.5;       ///< two stays in one cell conflict when they overlap after widening by this, s
   double wait_step = 1.0;      ///< length of one Wait decision (and of the search's time buckets), s
@@ -18,7 +19,7 @@ struct AhaParams {
   long max_expansions = 20000; ///< search bound; beyond it the vehicle waits and retries
 };
 
-/// "aha": time-augmented A* with encounter costs delta_h / delta_s / delta_0.
+/// "aha": time-augmented A* with encounter costs delta_h / delta_s / delta_block / delta_0.
 class AhaPlanner final : public Planner {
  public:
   /// An AHA planner with the given parameters.
@@ -35,7 +36,7 @@ class AhaPlanner final : public Planner {
 };
 
 /// Encounter cost (s) of vehicle `self` staying in `cell` from t_from to t_to (absolute times, s) with decision d,
-/// having entered with d_in, against the other vehicles' stays indexed in that cell: delta_h, delta_s or delta_0
+/// having entered with d_in, against the other vehicles' stays indexed in that cell: delta_h, delta_s, delta_block or delta_0
 /// per other vehicle whose stay overlaps after widening by time_tol (each vehicle counted once, its worst type).
 double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell, Decision d, Decision d_in,
                           double t_from, double t_to);

@@ -38,7 +38,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
   };
   static const std::vector<ParamSpec> aha = {
       {"delta_h", 8.0, 0.0, 1e6, "cost of a predicted head-to-head encounter, s"},
-      {"delta_s", 4.0, 0.0, 1e6, "cost of a predicted head-to-side encounter (or with a stationary vehicle), s"},
+      {"delta_s", 4.0, 0.0, 1e6, "cost of a predicted head-to-side encounter (perpendicular crossing), s"},
+      {"delta_block", 4.0, 0.0, 1e6, "cost of a predicted encounter with a vehicle standing, waiting or turning (or doing so oneself), s"},
       {"delta_0", 0.0, 0.0, 1e6, "cost of a predicted head-to-back encounter (same direction), s"},
       {"time_tol", 0.5, 0.0, 100.0, "stays in one cell conflict if they overlap after widening by this, s"},
       {"wait_step", 1.0, 0.05, 100.0, "length of one planned Wait and width of the search's time buckets, s"},
@@ -116,6 +117,7 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
     AhaParams a;
     a.delta_h = get("delta_h");
     a.delta_s = get("delta_s");
+    a.delta_block = get("delta_block");
     a.delta_0 = get("delta_0");
     a.time_tol = get("time_tol");
     a.wait_step = get("wait_step");

@@ -10,6 +10,6 @@ planner:
   myopic: {delta: 21, replan_after: 0.1, congestion: {c_max: 1.25, tau: 3.75}}
   rba: {delta: 36, horizon: 3, replan_after: 0.1, congestion: {c_max: 2, tau: 6.25}}
   fha: {delta: 6, horizon: 2.25, replan_after: 0.1, congestion: {c_max: 0.5, tau: 10}}
-  aha: {delta_0: 0, delta_h: 10, delta_s: 10, replan_after: 0.1, congestion: {c_max: 0, tau: 0.001}}
+  aha: {delta_0: 0, delta_h: 10, delta_s: 10, delta_block: 10, replan_after: 0.1, congestion: {c_max: 0, tau: 0.001}}
 seed: 1
 duration: 200

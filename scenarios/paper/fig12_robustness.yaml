@@ -9,7 +9,7 @@ planner:
   congestion: {enabled: false}
   # AHA as tuned for Fig. 11; congestion avoidance at its defaults (tau 5 s, c_max 2 s): tuning tau/c_max
   # under these faults (assets/results/tune_aha_ca_faults.md) found c_max = 0 best, i.e. CA does not help here.
-  aha: {delta_0: 0, delta_h: 10, delta_s: 10, replan_after: 0.1, congestion: {c_max: 2, tau: 5}}
+  aha: {delta_0: 0, delta_h: 10, delta_s: 10, delta_block: 10, replan_after: 0.1, congestion: {c_max: 2, tau: 5}}
 faults:
   inactive_every: {missions: 5, duration: 23}
 seed: 1

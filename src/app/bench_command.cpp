@@ -21,6 +21,7 @@
 #include "src/app/sweep_plot.hpp"
 #include "src/app/sweep_results.hpp"
 #include "src/core/input_error.hpp"
+#include "src/core/stats.hpp"
 
 namespace hw {
 namespace fs = std::filesystem;
@@ -43,6 +44,9 @@ struct BenchArgs {
   std::string series_grids = "20,40,60,80,100,120,160,200";
   double series_density = 0.25;
   double series_duration = 20;
+  double series_warmup = 0;
+  std::string series_vehicles;
+  int series_vehicles_grid = 100;
   std::string series_planners;
   std::string series_dynamics;
   bool no_series = false;
@@ -82,17 +86,23 @@ Scenario bench_scenario(const BenchArgs& a, const std::vector<Override>& ov) {
   return load_scenario(a.scenario, all);
 }
 
-/// One measured run in this thread: sim time, wall and CPU time, peak memory.
-nlohmann::json measure(const Scenario& sc) {
+/// One measured run in this thread: sim time, wall and CPU time, peak memory; with a warm-up, also the CPU time
+/// per simulated second over [warmup, end] (cpu_per_sim_s; over the whole run without one).
+nlohmann::json measure(const Scenario& sc, double warmup = 0) {
   const double rss0 = rss_mib();
   const bool reset = reset_peak_rss();
   const double cpu0 = thread_cpu_s();
   const auto t0 = std::chrono::steady_clock::now();
   auto sim = make_simulator(sc);
   const auto t1 = std::chrono::steady_clock::now();
+  warmup = warmup > 0 && warmup < sc.duration ? warmup : 0.0;
+  sim->run_until(warmup);
+  const double cpu_w = thread_cpu_s();
+  const long missions_w = sim->summary().missions_completed;
   sim->run_until(sc.duration);
   const auto t2 = std::chrono::steady_clock::now();
-  const double cpu = thread_cpu_s() - cpu0;
+  const double cpu_end = thread_cpu_s();
+  const double cpu = cpu_end - cpu0;
   const double wall = std::chrono::duration<double>(t2 - t1).count();
   const nlohmann::json rj = run_json(*sim, wall);
   nlohmann::json j;
@@ -107,6 +117,9 @@ nlohmann::json measure(const Scenario& sc) {
   j["cpu_time_s"] = cpu;
   j["realtime_factor"] = wall > 0 ? rj.at("sim_time_s").get<double>() / wall : 0.0;
   j["cpu_realtime_factor"] = cpu > 0 ? rj.at("sim_time_s").get<double>() / cpu : 0.0;
+  j["warmup_s"] = warmup;
+  j["cpu_per_sim_s"] = (cpu_end - cpu_w) / std::max(1e-9, sc.duration - warmup);
+  j["missions_after_warmup"] = rj.at("missions_completed").get<long>() - missions_w;
   j["wall_per_vehicle_second_us"] =
       1e6 * wall / std::max(1e-9, rj.at("sim_time_s").get<double>() * sc.vehicle_count);
   j["rss_before_mib"] = rss0;
@@ -163,6 +176,75 @@ void log_row(const nlohmann::json& r, bool quiet) {
                  r["box2d_alone_cpu_realtime_factor"].get<double>(), r["ratio_to_box2d_alone"].get<double>());
 }
 
+/// Legend name of a series run: planner (with the backend when several), and which series.
+std::string line_name(const nlohmann::json& r, bool with_dynamics) {
+  std::string name = r["planner"].get<std::string>();
+  if (with_dynamics) name += " " + r["dynamics"].get<std::string>();
+  const std::string kind = r.value("series", "grid");
+  return name + (kind == "fleet" ? " (fixed grid " + std::to_string(r["grid"].get<int>()) + ")" : " (fixed density)");
+}
+
+}  // namespace
+
+nlohmann::json scaling_fits(const nlohmann::json& series) {
+  std::map<std::string, std::vector<std::pair<double, double>>> pts;
+  std::map<std::string, nlohmann::json> meta;
+  for (const auto& r : series) {
+    const std::string key = r["planner"].get<std::string>() + "|" + r["dynamics"].get<std::string>() + "|" +
+                            r.value("series", std::string("grid"));
+    pts[key].push_back({r["vehicles"].get<double>(), r["cpu_per_sim_s"].get<double>()});
+    meta[key] = {{"planner", r["planner"]}, {"dynamics", r["dynamics"]}, {"series", r.value("series", std::string("grid"))},
+                 {"warmup_s", r.value("warmup_s", 0.0)}, {"sim_time_s", r["sim_time_s"]}};
+    if (r.value("series", std::string("grid")) == "fleet") meta[key]["grid"] = r["grid"];
+    else meta[key]["density"] = r["density"];
+  }
+  nlohmann::json fits = nlohmann::json::array();
+  for (const auto& [key, p] : pts) {
+    std::vector<double> x, y;
+    for (const auto& [a, b] : p) {
+      if (a > 0 && b > 0) {
+        x.push_back(a);
+        y.push_back(b);
+      }
+    }
+    nlohmann::json f = meta[key];
+    f["points"] = x.size();
+    if (x.size() >= 2 && x.front() != x.back()) {
+      const LineFit lf = loglog_fit(x, y);
+      f["exponent"] = lf.slope;
+      f["exponent_se"] = std::isnan(lf.slope_se) ? nlohmann::json(nullptr) : nlohmann::json(lf.slope_se);
+      f["exponent_ci95"] = std::isnan(lf.slope_half) ? nlohmann::json(nullptr) : nlohmann::json(lf.slope_half);
+      f["r2"] = lf.r2;
+    }
+    fits.push_back(f);
+  }
+  return fits;
+}
+
+std::string scaling_md(const nlohmann::json& fits) {
+  std::ostringstream m;
+  m << "| planner | dynamics | series | points | warm-up s | simulated s | exponent of CPU/sim-s in vehicles | 95 % CI | R² |\n";
+  m << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& f : fits) {
+    const std::string series = f["series"].get<std::string>() == "fleet"
+                                   ? "fixed grid " + std::to_string(f["grid"].get<int>()) + "x" + std::to_string(f["grid"].get<int>())
+                                   : "fixed density " + fixed(f["density"].get<double>(), 2);
+    m << "| " << f["planner"].get<std::string>() << " | " << f["dynamics"].get<std::string>() << " | " << series << " | "
+      << f["points"].get<int>() << " | " << fixed(f["warmup_s"].get<double>(), 0) << " | "
+      << fixed(f["sim_time_s"].get<double>(), 0) << " | ";
+    if (f.contains("exponent")) {
+      m << "**" << fixed(f["exponent"].get<double>(), 3) << "** | ";
+      m << (f["exponent_ci95"].is_null() ? std::string("–") : "± " + fixed(f["exponent_ci95"].get<double>(), 3)) << " | "
+        << fixed(f["r2"].get<double>(), 4) << " |\n";
+    } else {
+      m << "– | – | – |\n";
+    }
+  }
+  return m.str();
+}
+
+namespace {
+
 int do_bench(const BenchArgs& a) {
   std::vector<std::string> planners = split(a.planners), dyns = split(a.dynamics);
   if (planners.empty()) planners = planner_names();
@@ -177,6 +259,19 @@ int do_bench(const BenchArgs& a) {
       throw InputError("--series-grids", 0, 0, "not a grid size: '" + g + "'");
     }
   }
+  std::vector<long> fleets;
+  for (const auto& g : split(a.series_vehicles)) {
+    try {
+      fleets.push_back(std::stol(g));
+    } catch (const std::exception&) {
+      throw InputError("--series-vehicles", 0, 0, "not a number of vehicles: '" + g + "'");
+    }
+    const long cells = static_cast<long>(a.series_vehicles_grid) * a.series_vehicles_grid;
+    if (fleets.back() < 1 || fleets.back() > cells)
+      throw InputError("--series-vehicles", 0, 0, "needs 1.." + std::to_string(cells) + " vehicles, got " + g);
+  }
+  if (!(a.series_warmup >= 0 && a.series_warmup < a.series_duration))
+    throw InputError("--series-warmup", 0, 0, "must be at least 0 and below --series-duration");
   // Validate every combination before measuring anything.
   auto table_ov = [&](const std::string& p, const std::string& d) {
     return std::vector<Override>{{"planner.name", p}, {"dynamics", d}, {"grid.size", std::to_string(a.grid)},
@@ -189,13 +284,21 @@ int do_bench(const BenchArgs& a) {
                                  {"vehicles.count", std::to_string(n)}, {"duration", fixed(a.series_duration, 6)},
                                  {"seed", std::to_string(a.seed)}};
   };
+  auto fleet_ov = [&](const std::string& p, const std::string& d, long n) {
+    return std::vector<Override>{{"planner.name", p}, {"dynamics", d}, {"grid.size", std::to_string(a.series_vehicles_grid)},
+                                 {"vehicles.count", std::to_string(n)}, {"duration", fixed(a.series_duration, 6)},
+                                 {"seed", std::to_string(a.seed)}};
+  };
   if (!a.no_table)
     for (const auto& p : planners)
       for (const auto& d : dyns) (void)make_simulator(bench_scenario(a, table_ov(p, d)));
   if (!a.no_series)
     for (const auto& p : splanners)
-      for (const auto& d : sdyns) (void)bench_scenario(a, series_ov(p, d, grids.empty() ? 20 : grids.front()));
-  std::string json_path = a.json, csv_path, png_path, md_path;
+      for (const auto& d : sdyns) {
+        (void)bench_scenario(a, series_ov(p, d, grids.empty() ? 20 : grids.front()));
+        if (!fleets.empty()) (void)bench_scenario(a, fleet_ov(p, d, fleets.front()));
+      }
+  std::string json_path = a.json, csv_path, png_path, md_path, scaling_path;
   if (!a.out.empty()) {
     std::error_code ec;
     fs::create_directories(a.out, ec);
@@ -204,6 +307,7 @@ int do_bench(const BenchArgs& a) {
     csv_path = (fs::path(a.out) / "bench_series.csv").string();
     png_path = (fs::path(a.out) / "bench_scaling.png").string();
     md_path = (fs::path(a.out) / "table2.md").string();
+    scaling_path = (fs::path(a.out) / "scaling.md").string();
   }
   if (!json_path.empty()) check_writable(json_path, "--json");
 
@@ -226,13 +330,21 @@ int do_bench(const BenchArgs& a) {
     for (const auto& p : splanners) {
       for (const auto& d : sdyns) {
         for (int L : grids) {
-          const nlohmann::json r = measure(bench_scenario(a, series_ov(p, d, L)));
+          nlohmann::json r = measure(bench_scenario(a, series_ov(p, d, L)), a.series_warmup);
+          r["series"] = "grid";
+          log_row(r, a.quiet);
+          out["series"].push_back(r);
+        }
+        for (long n : fleets) {
+          nlohmann::json r = measure(bench_scenario(a, fleet_ov(p, d, n)), a.series_warmup);
+          r["series"] = "fleet";
           log_row(r, a.quiet);
           out["series"].push_back(r);
         }
       }
     }
   }
+  out["fits"] = scaling_fits(out["series"]);
   // Outputs.
   if (!json_path.empty()) write_file_atomic(json_path, out.dump(2) + "\n");
   std::ostringstream md;
@@ -248,6 +360,8 @@ int do_bench(const BenchArgs& a) {
   }
   if (!md_path.empty()) write_file_atomic(md_path, md.str());
   if (!out["table2"].empty()) std::printf("%s", md.str().c_str());
+  if (!md_path.empty() && !out["fits"].empty()) write_file_atomic(scaling_path, scaling_md(out["fits"]));
+  if (!out["fits"].empty()) std::printf("%s", scaling_md(out["fits"]).c_str());
   if (!csv_path.empty() && !out["series"].empty()) {
     std::vector<RunRecord> recs;
     int id = 0;
@@ -255,21 +369,23 @@ int do_bench(const BenchArgs& a) {
     Table t = results_table({}, recs);
     write_file_atomic(csv_path, csv_text(t));
     PlotDef def;
-    def.title = "highways bench: cost against fleet size (density " + fixed(a.series_density, 2) + ", " +
-                fixed(a.series_duration, 0) + " s simulated)";
-    def.xlabel = "vehicles (grid 20x20 ... at fixed density)";
+    def.title = "highways bench: CPU per simulated second (grid series at density " + fixed(a.series_density, 2) +
+                "; fleet series on " + std::to_string(a.series_vehicles_grid) + "x" +
+                std::to_string(a.series_vehicles_grid) + "), " + fixed(a.series_duration, 0) + " s simulated" +
+                (a.series_warmup > 0 ? ", measured after " + fixed(a.series_warmup, 0) + " s warm-up" : "");
+    def.xlabel = "vehicles";
     def.ylabel = "CPU time per simulated second, s";
     def.logx = def.logy = true;
     std::map<std::string, std::size_t> line_of;
     for (const auto& r : out["series"]) {
-      const std::string name = r["planner"].get<std::string>() + (sdyns.size() > 1 ? " " + r["dynamics"].get<std::string>() : "");
+      const std::string name = line_name(r, sdyns.size() > 1);
       if (!line_of.count(name)) {
         line_of[name] = def.lines.size();
         def.lines.push_back({name, {}, {}, {}, {}});
       }
       PlotLine& l = def.lines[line_of[name]];
       l.x.push_back(r["vehicles"].get<double>());
-      l.y.push_back(r["cpu_time_s"].get<double>() / std::max(1e-9, r["sim_time_s"].get<double>()));
+      l.y.push_back(r["cpu_per_sim_s"].get<double>());
     }
     std::string err;
     if (!write_plot_png(def, png_path, err)) std::cerr << "highways: warning: no plot " << png_path << ": " << err << "\n";
@@ -295,6 +411,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--series-grids", a->series_grids, "Series: grid sizes (default 20,40,60,80,100,120,160,200)");
   cmd->add_option("--series-density", a->series_density, "Series: vehicles per cell (default 0.25)")->check(CLI::Range(1e-6, 1.0));
   cmd->add_option("--series-duration", a->series_duration, "Series: simulated time per run, s (default 20)")->check(CLI::PositiveNumber);
+  cmd->add_option("--series-warmup", a->series_warmup, "Series: CPU per simulated second is measured after this, s (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--series-vehicles", a->series_vehicles, "Series: also these fleet sizes on a fixed grid (e.g. 500,1000,2000)");
+  cmd->add_option("--series-vehicles-grid", a->series_vehicles_grid, "Series: the fixed grid of --series-vehicles (default 100)")
+      ->check(CLI::Range(2, 4096));
   cmd->add_option("--series-planners", a->series_planners, "Series: planners (default: --planners)");
   cmd->add_option("--series-dynamics", a->series_dynamics, "Series: backends (default: the first of --dynamics)");
   cmd->add_flag("--no-series", a->no_series, "Skip the scaling series");

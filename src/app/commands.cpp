@@ -6,6 +6,7 @@
 #include "src/app/sweep_command.hpp"
 #include "src/app/tune_command.hpp"
 #include "src/app/bench_command.hpp"
+#include "src/app/compare_command.hpp"
 
 namespace hw {
 
@@ -16,6 +17,7 @@ void add_commands(CLI::App& app, int& exit_code) {
   add_sweep_command(app, exit_code);
   add_tune_command(app, exit_code);
   add_bench_command(app, exit_code);
+  add_compare_command(app, exit_code);
 }
 
 }  // namespace hw

@@ -14,6 +14,7 @@
 #include "src/app/run_json.hpp"
 #include "src/app/sweep_plot.hpp"
 #include "src/core/input_error.hpp"
+#include "src/core/stats.hpp"
 
 namespace hw {
 namespace fs = std::filesystem;
@@ -161,7 +162,7 @@ Table summary_table(const Table& results, const PlotSpec& plot) {
   s.columns.push_back(plot.x);
   s.columns.push_back("n");
   for (const auto& c : plot.y) {
-    for (const char* stat : {"_mean", "_std", "_min", "_max"}) s.columns.push_back(c + stat);
+    for (const char* stat : {"_mean", "_std", "_ci95", "_min", "_max"}) s.columns.push_back(c + stat);
   }
   // Group rows by (series values, x).
   std::vector<std::vector<std::string>> series_order;
@@ -189,22 +190,19 @@ Table summary_table(const Table& results, const PlotSpec& plot) {
       row.push_back(fmt(x));
       row.push_back(std::to_string(samples.size()));
       for (std::size_t c = 0; c < ycol.size(); ++c) {
-        double sum = 0, lo = INFINITY, hi = -INFINITY;
-        int n = 0;
+        std::vector<double> ys;
+        double lo = INFINITY, hi = -INFINITY;
         for (const auto& smp : samples) {
+          ys.push_back(smp[c]);
           if (std::isnan(smp[c])) continue;
-          sum += smp[c];
           lo = std::min(lo, smp[c]);
           hi = std::max(hi, smp[c]);
-          ++n;
         }
-        const double mean = n ? sum / n : NAN;
-        double var = 0;
-        for (const auto& smp : samples)
-          if (!std::isnan(smp[c])) var += (smp[c] - mean) * (smp[c] - mean);
-        const double sd = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
-        row.push_back(n ? fmt(mean) : "");
-        row.push_back(n ? fmt(sd) : "");
+        const MeanCi m = mean_ci95(ys);
+        const int n = m.n;
+        row.push_back(n ? fmt(m.mean) : "");
+        row.push_back(n ? fmt(m.sd) : "");
+        row.push_back(n > 1 ? fmt(m.half) : "");
         row.push_back(n ? fmt(lo) : "");
         row.push_back(n ? fmt(hi) : "");
       }
@@ -386,6 +384,32 @@ std::vector<RunRecord> read_sweep_dir(const std::string& dir, std::vector<std::s
   return out;
 }
 
+PlotDef summary_plot(const Table& summary, const PlotSpec& plot, const std::string& y, const std::string& title) {
+  PlotDef def;
+  def.title = title;
+  def.xlabel = plot.x;
+  def.y_from_zero = true;
+  def.ylabel = y + (y == "avg_speed" ? " (cells/s)" : "") + ": mean over seeds, bars 95 % CI (t-based)";
+  const int xi = summary.column(plot.x), mi = summary.column(y + "_mean"), ci = summary.column(y + "_ci95");
+  if (xi < 0 || mi < 0 || ci < 0) return def;
+  std::map<std::string, std::size_t> line_of;
+  for (const auto& row : summary.rows) {
+    if (!line_of.count(row[0])) {
+      line_of[row[0]] = def.lines.size();
+      def.lines.push_back(PlotLine{row[0], {}, {}, {}, {}});
+    }
+    PlotLine& l = def.lines[line_of[row[0]]];
+    double x = 0, m = 0, h = 0;
+    if (!parse_number(row[xi], x) || !parse_number(row[mi], m)) continue;
+    if (!parse_number(row[ci], h)) h = 0;  // one sample: no interval, a bar of zero length
+    l.x.push_back(x);
+    l.y.push_back(m);
+    l.lo.push_back(m - h);
+    l.hi.push_back(m + h);
+  }
+  return def;
+}
+
 std::vector<std::string> write_sweep_outputs(const std::string& dir, const std::vector<std::string>& swept_keys,
                                              const PlotSpec& plot, const std::vector<RunRecord>& runs,
                                              const std::string& title) {
@@ -394,30 +418,8 @@ std::vector<std::string> write_sweep_outputs(const std::string& dir, const std::
   const Table summary = summary_table(results, plot);
   write_file_atomic((fs::path(dir) / "summary.csv").string(), csv_text(summary));
   std::vector<std::string> pngs;
-  const int xi = summary.column(plot.x);
   for (const auto& y : plot.y) {
-    PlotDef def;
-    def.title = title;
-    def.xlabel = plot.x;
-    def.y_from_zero = true;
-    def.ylabel = y + (y == "avg_speed" ? " (cells/s), mean over seeds, bars min..max" : " (mean, bars min..max)");
-    const int mi = summary.column(y + "_mean"), lo = summary.column(y + "_min"), hi = summary.column(y + "_max");
-    std::map<std::string, std::size_t> line_of;
-    for (const auto& row : summary.rows) {
-      if (!line_of.count(row[0])) {
-        line_of[row[0]] = def.lines.size();
-        def.lines.push_back(PlotLine{row[0], {}, {}, {}, {}});
-      }
-      PlotLine& l = def.lines[line_of[row[0]]];
-      double x = 0, m = 0, a = 0, b = 0;
-      if (!parse_number(row[xi], x) || !parse_number(row[mi], m)) continue;
-      parse_number(row[lo], a);
-      parse_number(row[hi], b);
-      l.x.push_back(x);
-      l.y.push_back(m);
-      l.lo.push_back(a);
-      l.hi.push_back(b);
-    }
+    const PlotDef def = summary_plot(summary, plot, y, title);
     const std::string png = (fs::path(dir) / (y + ".png")).string();
     std::string err;
     if (write_plot_png(def, png, err)) pngs.push_back(png);

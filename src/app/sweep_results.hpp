@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "src/app/sweep_plot.hpp"
 #include "src/app/sweep_spec.hpp"
 
 namespace hw {
@@ -38,7 +39,8 @@ std::vector<std::string> default_series(const std::vector<std::string>& swept_ke
 /// Name of a line for its series values (planner names as is, congestion.enabled as "+CA", others key=value).
 std::string series_label(const std::vector<std::string>& columns, const std::vector<std::string>& values);
 
-/// summary.csv: one row per (series, x) with n and mean/std/min/max of every y column over the other axes (seeds).
+/// summary.csv: one row per (series, x) with n and mean/std/ci95/min/max of every y column over the other axes (seeds);
+/// Y_ci95 is the t-based 95 % half-width t(0.975, n-1)·s/√n over the n non-empty values of that cell (empty when n < 2).
 /// Rows with an error are left out; series in first-appearance order, x ascending.
 Table summary_table(const Table& results, const PlotSpec& plot);
 
@@ -58,6 +60,9 @@ nlohmann::json manifest_json(const SweepSpec& spec, const std::vector<SweepRun>&
 /// Reads DIR/sweep.json (if present) and every run JSON under DIR/runs (or DIR); fills the swept keys, the
 /// plot spec and the runs. Throws InputError when DIR holds nothing to merge.
 std::vector<RunRecord> read_sweep_dir(const std::string& dir, std::vector<std::string>& swept_keys, PlotSpec& plot);
+
+/// The plot of column `y` from a summary table: one line per series at its means, error bars mean ± Y_ci95.
+PlotDef summary_plot(const Table& summary, const PlotSpec& plot, const std::string& y, const std::string& title);
 
 /// Writes DIR/results.csv, DIR/summary.csv and one PNG per plot.y column (DIR/<y>.png); returns the PNGs written.
 /// Prints a warning and skips the PNGs when gnuplot is unavailable. `title` heads the plots.

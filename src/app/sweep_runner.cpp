@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include "src/app/bench_memory.hpp"
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
 #include "src/app/sweep_progress.hpp"
@@ -17,11 +18,15 @@ nlohmann::json run_with(const RunJob& job, const std::function<void(double)>& fr
   const Scenario sc = load_scenario(job.scenario, job.overrides);
   auto sim = make_simulator(sc);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_s();
   sim->run_until(sc.duration, [&](const Simulator& s) {
     if (frac) frac(s.world().time / sc.duration);
   });
+  const double cpu = thread_cpu_s() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = run_json(*sim, wall);
+  j["cpu_time_s"] = cpu;  // CPU time of this run's thread, s
+  j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
   if (!job.json_out.empty()) write_file_atomic(job.json_out, j.dump(2) + "\n");
   return j;
 }

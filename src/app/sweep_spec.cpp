@@ -133,10 +133,10 @@ std::string sweep_override_key(const std::string& key) {
 SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
   const YAML::Node root = load_yaml(yaml, name);
   if (!root || !root.IsMap()) throw InputError(name, 1, 1, "a sweep file must be a map with 'base' and 'sweep'");
-  static const std::set<std::string> kKeys = {"base", "include", "set", "sweep", "plot"};
+  static const std::set<std::string> kKeys = {"base", "by", "include", "set", "sweep", "plot"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     if (!kKeys.count(it->first.Scalar())) {
-      fail_at(name, it->first, "unknown key '" + it->first.Scalar() + "' in the sweep file (known: base, include, plot, set, sweep)");
+      fail_at(name, it->first, "unknown key '" + it->first.Scalar() + "' in the sweep file (known: base, by, include, plot, set, sweep)");
     }
   }
   SweepSpec spec;
@@ -170,6 +170,29 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
     }
     a.values = axis_values(name, a.key, it->second);
     spec.axes.push_back(a);
+  }
+  if (const YAML::Node by = root["by"]) {
+    if (!by.IsMap()) fail_at(name, by, "'by' must be a map of swept keys to fragment files");
+    for (auto it = by.begin(); it != by.end(); ++it) {
+      ByKey b;
+      b.key = it->first.Scalar();
+      b.line = it->first.Mark().line + 1;
+      b.col = it->first.Mark().column + 1;
+      bool swept = false;
+      for (const auto& a : spec.axes) swept = swept || a.key == b.key;
+      if (!swept) fail_at(name, it->first, "'by." + b.key + "': '" + b.key + "' is not a swept key");
+      if (!it->second.IsScalar()) fail_at(name, it->second, "'by." + b.key + "' must be a file name");
+      b.file = resolve(name, it->second.Scalar());
+      const YAML::Node f = load_yaml(read_text(b.file, "'by' file"), b.file);
+      if (!f.IsMap()) throw InputError(b.file, 1, 1, "a 'by' file must map values of '" + b.key + "' to fragments");
+      for (auto e = f.begin(); e != f.end(); ++e) {
+        if (!e->second.IsMap()) fail_at(b.file, e->second, "the entry for '" + e->first.Scalar() + "' must be a map of scenario keys");
+        std::vector<Override> ov;
+        flatten(e->second, "", ov);
+        b.entries[e->first.Scalar()] = ov;
+      }
+      spec.by.push_back(std::move(b));
+    }
   }
   if (const YAML::Node pl = root["plot"]) {
     if (!pl.IsMap()) fail_at(name, pl, "'plot' must be a map (x, y, series)");
@@ -215,6 +238,16 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
     SweepRun run;
     run.id = static_cast<int>(r + 1);
     run.overrides = spec.fixed;
+    for (const ByKey& b : spec.by) {
+      for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+        if (spec.axes[a].key != b.key) continue;
+        const std::string& v = spec.axes[a].values[idx[a]];
+        const auto it = b.entries.find(v);
+        if (it == b.entries.end())
+          throw InputError(spec.file, b.line, b.col, "'" + b.file + "' has no entry for " + b.key + " = " + v);
+        run.overrides.insert(run.overrides.end(), it->second.begin(), it->second.end());
+      }
+    }
     for (std::size_t a = 0; a < spec.axes.size(); ++a) {
       const std::string& v = spec.axes[a].values[idx[a]];
       run.values.emplace_back(spec.axes[a].key, v);

@@ -17,6 +17,16 @@ struct SweepAxis {
   int col = 0;                      ///< column of the axis
 };
 
+/// `by: {KEY: FILE}`: per-value overrides for one swept key (e.g. parameters tuned per fleet size). FILE maps each
+/// value of KEY to a fragment of scenario keys, applied after `set:` and before the swept values.
+struct ByKey {
+  std::string key;                                           ///< swept key the entries are indexed by
+  std::string file;                                          ///< the fragment file, resolved
+  std::map<std::string, std::vector<Override>> entries;      ///< value (YAML text) -> overrides
+  int line = 0;                                              ///< where `by.KEY` was written (1-based)
+  int col = 0;                                               ///< its column
+};
+
 /// What the plots show (CSV column names).
 struct PlotSpec {
   std::string x = "vehicles";              ///< x axis column
@@ -30,6 +40,7 @@ struct SweepSpec {
   std::string base;                 ///< base scenario, resolved (relative to the sweep file's folder)
   std::vector<Override> fixed;      ///< `set:` overrides applied to every run (before the swept ones)
   std::vector<SweepAxis> axes;      ///< swept keys
+  std::vector<ByKey> by;            ///< per-value overrides of swept keys
   PlotSpec plot;                    ///< plot settings
 };
 
@@ -52,7 +63,8 @@ SweepSpec load_sweep(const std::string& path);
 /// The overrides a YAML fragment file stands for (nested maps become dotted keys); throws InputError.
 std::vector<Override> fragment_overrides(const std::string& path);
 
-/// Every combination of the axes (the last axis varies fastest), numbered from 1.
+/// Every combination of the axes (the last axis varies fastest), numbered from 1. Throws InputError when a `by:`
+/// file has no entry for a value of its key.
 std::vector<SweepRun> expand_sweep(const SweepSpec& spec);
 
 /// Loads the scenario of every run and builds its simulator once, so that bad values fail before any run starts;

@@ -63,7 +63,8 @@ TEST(SweepResults, SummaryAveragesOverSeedsPerSeriesAndX) {
   const Table s = summary_table(r, plot);
   ASSERT_EQ(s.rows.size(), 4u);
   const int mean = s.column("avg_speed_mean"), sd = s.column("avg_speed_std"), lo = s.column("avg_speed_min"),
-            hi = s.column("avg_speed_max"), n = s.column("n");
+            hi = s.column("avg_speed_max"), n = s.column("n"), ci = s.column("avg_speed_ci95");
+  ASSERT_GE(ci, 0);
   for (int p = 0; p < 2; ++p) {
     for (int v = 0; v < 2; ++v) {
       const auto& row = s.rows[p * 2 + v];
@@ -74,10 +75,32 @@ TEST(SweepResults, SummaryAveragesOverSeedsPerSeriesAndX) {
       EXPECT_EQ(row[n], "3");
       EXPECT_NEAR(std::stod(row[mean]), m, 1e-5);
       EXPECT_NEAR(std::stod(row[sd]), std::sqrt(var), 1e-5);
+      EXPECT_NEAR(std::stod(row[ci]), 4.3026527 * std::sqrt(var) / std::sqrt(3.0), 1e-5);  // t(0.975, 2)
       EXPECT_NEAR(std::stod(row[lo]), std::min({x[0], x[1], x[2]}), 1e-6);
       EXPECT_NEAR(std::stod(row[hi]), std::max({x[0], x[1], x[2]}), 1e-6);
     }
   }
+}
+
+TEST(SweepResults, PlotBarsAreTheConfidenceInterval) {
+  Table r;
+  r.columns = {"run", "sweep.planner", "vehicles", "avg_speed", "error"};
+  const double ys[4] = {0.2, 0.4, 0.9, 0.5};  // at 20 vehicles; one run at 40 (no interval)
+  for (int k = 0; k < 4; ++k) r.rows.push_back({std::to_string(k + 1), "aha", "20", std::to_string(ys[k]), ""});
+  r.rows.push_back({"5", "aha", "40", "0.3", ""});
+  PlotSpec plot;
+  plot.series = {"sweep.planner"};
+  const PlotDef def = summary_plot(summary_table(r, plot), plot, "avg_speed", "t");
+  ASSERT_EQ(def.lines.size(), 1u);
+  const PlotLine& l = def.lines[0];
+  ASSERT_EQ(l.x.size(), 2u);
+  const double half = 3.1824463 * std::sqrt((0.09 + 0.01 + 0.16 + 0.0) / 3) / 2;  // t(0.975, 3) s / sqrt(4)
+  EXPECT_NEAR(l.y[0], 0.5, 1e-6);
+  EXPECT_NEAR(l.lo[0], 0.5 - half, 1e-5);
+  EXPECT_NEAR(l.hi[0], 0.5 + half, 1e-5);
+  EXPECT_NEAR(l.lo[1], 0.3, 1e-9);  // one sample: a bar of zero length
+  EXPECT_NEAR(l.hi[1], 0.3, 1e-9);
+  EXPECT_NE(def.ylabel.find("95 % CI"), std::string::npos);
 }
 
 TEST(SweepResults, SeriesDefaultsAndLabels) {

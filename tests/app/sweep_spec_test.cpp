@@ -61,6 +61,31 @@ TEST(SweepSpec, FixedSettingsComeBeforeSweptOnesAndNestedMapsFlatten) {
   EXPECT_EQ(override_of(runs[0], "duration"), "9");  // the swept value overrides the fixed one
 }
 
+TEST(SweepSpec, ByFileAppliesPerValueOverridesBeforeTheSweptOnes) {
+  const auto dir = test::temp_dir("sweep_by");
+  test::write(dir / "tuned.yaml", "20: {planner: {aha: {delta_h: 3}}, duration: 50}\n40: {planner: {aha: {delta_h: 7}}}\n");
+  const SweepSpec s = parse_sweep("base: tiny.yaml\nby: {vehicles: tuned.yaml}\nsweep:\n  vehicles: [20, 40]\n"
+                                  "  duration: [9]\n", (dir / "s.yaml").string());
+  const auto runs = expand_sweep(s);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(override_of(runs[0], "planner.aha.delta_h"), "3");
+  EXPECT_EQ(override_of(runs[1], "planner.aha.delta_h"), "7");
+  EXPECT_EQ(override_of(runs[0], "duration"), "9");  // the swept value wins over the by-file
+  // A value without an entry, and a by-key that is not swept, are errors at the sweep file.
+  const SweepSpec missing = parse_sweep("base: tiny.yaml\nsweep:\n  vehicles: [20, 60]\nby: {vehicles: tuned.yaml}\n",
+                                        (dir / "m.yaml").string());
+  try {
+    expand_sweep(missing);
+    ADD_FAILURE() << "no error for vehicles = 60";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no entry for vehicles = 60"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("m.yaml:4:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_sweep("base: tiny.yaml\nsweep:\n  seed: [1]\nby: {vehicles: tuned.yaml}\n", (dir / "n.yaml").string()),
+               InputError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SweepSpec, ErrorsPointAtTheSweepFile) {
   try {
     parse_sweep("base: a.yaml\nsweep:\n  seed: [1]\nplots: {}\n", "s.yaml");

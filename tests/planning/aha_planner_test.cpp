@@ -36,8 +36,9 @@ TEST(Encounter, TypesFollowTheTwoDecisions) {
   EXPECT_EQ(classify_encounter(Decision::E, Decision::W), Encounter::HeadToHead);
   EXPECT_EQ(classify_encounter(Decision::N, Decision::S), Encounter::HeadToHead);
   EXPECT_EQ(classify_encounter(Decision::E, Decision::N), Encounter::HeadToSide);
-  EXPECT_EQ(classify_encounter(Decision::E, Decision::Wait), Encounter::HeadToSide);
-  EXPECT_EQ(classify_encounter(Decision::Rot, Decision::S), Encounter::HeadToSide);
+  EXPECT_EQ(classify_encounter(Decision::E, Decision::Wait), Encounter::Block);
+  EXPECT_EQ(classify_encounter(Decision::Rot, Decision::S), Encounter::Block);
+  EXPECT_EQ(classify_encounter(Decision::Wait, Decision::Rot), Encounter::Block);
   EXPECT_EQ(classify_encounter(Decision::W, Decision::W), Encounter::HeadToBack);
 }
 
@@ -72,6 +73,26 @@ TEST(AhaPlanner, WaitsForACrossingVehicle) {
   EXPECT_FALSE(leaves_row(r.trajectory, 8));  // no detour for a side conflict: waiting is cheaper
   // The encounter is really priced: the same query on the plain straight path costs delta_s.
   EXPECT_GT(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::E, Decision::E, 4.5, 5.5), 0.0);
+}
+
+TEST(AhaPlanner, CrossingsCostDeltaSAndBlocksDeltaBlock) {
+  const Grid g(24, true);
+  Hub hub(g, 3);
+  hub.publish(1, straight(g, {{8, 4}, Orient::V}, Decision::N, 8, 0.0));  // crosses (8, 8) at about 4.5 s
+  hub.publish(2, straight(g, {{10, 8}, Orient::H}, Decision::E, 0, 0.0));  // parked in (10, 8)
+  AhaParams p;
+  p.delta_h = 11.0;
+  p.delta_s = 3.0;
+  p.delta_block = 7.0;
+  p.delta_0 = 0.5;
+  // Driving east through the crossing: a perpendicular encounter, delta_s.
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::E, Decision::E, 4.5, 5.5), 3.0);
+  // Waiting where the other crosses: a block, delta_block.
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::Wait, Decision::E, 4.5, 5.5), 7.0);
+  // Driving through the cell of a parked vehicle: a block, delta_block.
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({10, 8}), Decision::E, Decision::E, 0.5, 1.5), 7.0);
+  // Turning there after arriving eastwards: a block (the incoming crossing does not override it).
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::Rot, Decision::E, 4.5, 5.5), 7.0);
 }
 
 TEST(AhaPlanner, FollowingIsFreeWithDeltaZero) {

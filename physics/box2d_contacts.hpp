@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "src/core/grid.hpp"
+#include "src/core/state_hasher.hpp"
 
 namespace hw {
 
@@ -39,6 +40,13 @@ class Box2dContactMonitor final : public b2ContactListener {
   long obstacle_contacts() const { return obstacle_contacts_; }
   /// Pairs touching now (sorted keys lo<<32|hi), for tests.
   const std::vector<std::uint64_t>& touching() const { return prev_; }
+  /// Adds the state carried from step to step (touching pairs, counts) to `h`.
+  void hash_state(StateHasher& h) const {
+    h.add_all(std::span<const std::uint64_t>(plane_));
+    h.add_all(std::span<const std::uint64_t>(prev_));
+    h.add(contacts_);
+    h.add(obstacle_contacts_);
+  }
 
  private:
   static std::uint64_t key(std::uint64_t a, std::uint64_t b);

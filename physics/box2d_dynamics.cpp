@@ -296,6 +296,42 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
 
 long Box2dDynamics::contact_pairs() const { return impl_->world ? impl_->world->GetContactCount() : 0; }
 
+void Box2dDynamics::hash_state(StateHasher& h) const {
+  const Impl& m = *impl_;
+  if (!m.world) return;
+  h.add(static_cast<std::uint64_t>(m.bodies.size()));
+  h.add(m.stepped);
+  for (std::size_t i = 0; i < m.bodies.size(); ++i) {
+    b2Body* b = m.bodies[i];
+    const b2Vec2 p = b->GetPosition();
+    const b2Vec2 vel = b->GetLinearVelocity();
+    for (float f : {p.x, p.y, b->GetAngle(), vel.x, vel.y, b->GetAngularVelocity()}) h.add(f);
+    h.add(b->IsAwake());
+    const TrackState& t = m.track[i];
+    for (double d : {t.ref.x, t.ref.y, t.ref.theta, t.ref.v, t.ref.omega, t.rx, t.ry, t.rth, t.ax, t.ay, t.alpha,
+                     t.cx, t.cy, t.cth})
+      h.add(d);
+  }
+  for (b2Contact* c = m.world->GetContactList(); c; c = c->GetNext()) {
+    h.add(c->GetFixtureA()->GetBody()->GetUserData().pointer);
+    h.add(c->GetFixtureB()->GetBody()->GetUserData().pointer);
+    h.add(c->IsTouching());
+    const b2Manifold* man = c->GetManifold();
+    h.add(man->pointCount);
+    for (int k = 0; k < man->pointCount; ++k) {
+      h.add(man->points[k].normalImpulse);
+      h.add(man->points[k].tangentImpulse);
+    }
+  }
+  m.contacts->hash_state(h);
+}
+
+void Box2dDynamics::set_body_velocity_for_test(int i, double vx, double vy, double omega) {
+  b2Body* b = impl_->bodies.at(static_cast<std::size_t>(i));
+  b->SetLinearVelocity(b2Vec2(static_cast<float>(vx), static_cast<float>(vy)));
+  b->SetAngularVelocity(static_cast<float>(omega));
+}
+
 long Box2dDynamics::vehicle_contacts() const { return impl_->contacts ? impl_->contacts->contacts() : 0; }
 
 long Box2dDynamics::obstacle_contacts() const { return impl_->contacts ? impl_->contacts->obstacle_contacts() : 0; }

@@ -5,6 +5,7 @@
 
 #include "src/core/grid.hpp"
 #include "src/core/limits.hpp"
+#include "src/core/state_hasher.hpp"
 #include "src/core/vehicle_state.hpp"
 
 namespace hw {
@@ -29,6 +30,9 @@ class Dynamics {
   virtual double rest_tol() const { return 1e-9; }
   /// Wall time spent inside the physics engine's own step (Box2D: b2World::Step) so far, s (0: not measured).
   virtual double engine_time_s() const { return 0.0; }
+  /// Adds the backend's own mutable state (beyond the VehicleState it writes back) to `h`; the ideal backend has
+  /// none, Box2D adds every body's pose and velocities, the tracking references and the contact bookkeeping.
+  virtual void hash_state(StateHasher& h) const { (void)h; }
 };
 
 /// Everything a backend needs to know about the world it simulates.

@@ -26,6 +26,8 @@ class Rng {
   }
   /// Uniform double in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
+  /// The internal state (for state hashes): two generators with equal states draw the same numbers.
+  std::uint64_t state() const { return state_; }
 
  private:
   std::uint64_t state_;

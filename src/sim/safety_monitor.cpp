@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "src/core/bang_bang.hpp"
 #include "src/core/footprint.hpp"
 
 namespace hw {
@@ -110,7 +111,7 @@ std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>
       note(os.str());
     }
     // I3: the full-braking stop pose is inside own reserved cells.
-    const double stop = s.v * std::abs(s.v) / (2.0 * lim_.u_max);
+    const double stop = std::copysign(braking_distance(s.v, Axis1D{lim_.v_max, lim_.u_max}), s.v);  // signed, cells
     if (stop != 0.0) {
       const bool along_x = orient_of(s.theta) == Orient::H;
       const double sx = s.x + (along_x ? stop : 0.0), sy = s.y + (along_x ? 0.0 : stop);

@@ -1,6 +1,8 @@
 #pragma once
-/// \file The simulator loop: one step() = hub round (every h) -> planners -> reservations -> controllers
-/// -> dynamics -> executors -> safety monitor -> metrics.
+/// \file The simulator loop: one step() = hub round (every h: faults, congestion, planners, reservations, stall
+/// detector) -> controllers -> dynamics -> executors -> safety monitor -> metrics. The parts live in their own
+/// files (missions, faults, stall_detector, congestion, reservations, executive, safety_monitor) and all work on
+/// one WorldState.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -13,7 +15,10 @@
 #include "src/core/hub.hpp"
 #include "src/core/planner.hpp"
 #include "src/core/scenario.hpp"
+#include "src/sim/congestion.hpp"
+#include "src/sim/reservations.hpp"
 #include "src/sim/safety_monitor.hpp"
+#include "src/sim/sim_model.hpp"
 #include "src/sim/world_state.hpp"
 
 namespace hw {
@@ -28,7 +33,7 @@ class SafetyAbort : public std::runtime_error {
 /// Figures of a run so far.
 struct RunSummary {
   double sim_time_s = 0.0;       ///< simulated time, s
-  double avg_speed = 0.0;        ///< mean over vehicles of distance / time, cells/s
+  double avg_speed = 0.0;        ///< distance travelled while active / time active, summed over vehicles, cells/s
   long missions_completed = 0;   ///< missions done by all vehicles
   double throughput = 0.0;       ///< missions per simulated second
   long plans = 0;                ///< successful plan() calls
@@ -41,7 +46,7 @@ struct RunSummary {
   long stalls_open = 0;          ///< stall events not cleared at the end
 };
 
-/// Runs one scenario: owns the grid, the hub, the world state, the planner and the dynamics backend.
+/// Runs one scenario: owns the model (scenario, grid, options), the world state, the planner and the backend.
 class Simulator {
  public:
   /// A simulator for `scenario` (copied) using the given planner, shared options and backend.
@@ -57,10 +62,12 @@ class Simulator {
 
   /// The constant model.
   const Scenario& scenario() const { return sc_; }
+  /// The model as the simulator's parts read it (scenario, grid, planner options, backend tolerances).
+  const SimModel& model() const { return model_; }
   /// The grid.
   const Grid& grid() const { return grid_; }
-  /// The hub (reservations, published trajectories).
-  const Hub& hub() const { return hub_; }
+  /// The hub (reservations, published trajectories), part of the world state.
+  const Hub& hub() const { return w_.hub; }
   /// The mutable world state.
   const WorldState& world() const { return w_; }
   /// The dynamics backend.
@@ -74,51 +81,25 @@ class Simulator {
 
  private:
   void hub_round();
-  void plan_vehicle(int v, double cost_scale, bool commit);
-  void update_congestion();
-  void refresh_estimate(int v);
-  void reserve_vehicle(int v);
-  void start_segment(int v);
-  void finish_trajectory(int v);
-  void draw_target(int v);
-  void controllers();
-  void advance_executors(const std::vector<VehicleState>& before);
-  bool wants_plan(int v) const;
-  void update_faults();
-  void fail_vehicle(int v, double duration);
-  void process_due_requests();
-  void update_stalls();
-  void note_progress(int v);
-  double along_to_w(int v) const;
+  void plan(int v, double cost_scale, bool commit);
+  void sample_timeline();
 
   Scenario sc_;
   Grid grid_;
-  Hub hub_;
-  WorldState w_;
-  std::unique_ptr<Planner> planner_;
   PlannerOptions opt_;
+  std::unique_ptr<Planner> planner_;
   std::unique_ptr<Dynamics> dyn_;
+  SimModel model_;
+  WorldState w_;
   SafetyMonitor monitor_;
-  SafetyCounts safety_;
-  std::vector<MotionGoal> goals_;
-  std::vector<VehicleState> before_;
-  std::vector<int> scratch_cells_;
-  std::vector<int> keep_;
-  std::vector<int> occupant_cells_;
-  std::vector<int> planning_;  // vehicles that plan in the current hub round
-  std::vector<std::uint8_t> stopped_in_;  // per cell: a stopped vehicle is in it (congestion input)
-  std::vector<std::size_t> pub_offset_;  // per vehicle: steps of traj cut off in its published copy
-  struct PendingRequest {
-    long due_round;
-    int vehicle;
-    std::vector<int> cells;
-  };
-  std::vector<PendingRequest> pending_;  // requests the late hub has not answered yet
-  long round_ = 0;
-  long round_steps_ = 10;
+  CongestionField congestion_;
+  Reservations reservations_;
+  long round_steps_ = 1;                // physics steps per hub round
   bool strict_ = false;
-  double plan_time_total_us_ = 0.0;
-  double plan_time_max_us_ = 0.0;
+  std::vector<MotionGoal> goals_;       // controllers' output of the last step
+  std::vector<VehicleState> before_;    // scratch: states before the dynamics step
+  std::vector<int> occupant_cells_;     // scratch: cell (dense) of each vehicle's centre this round
+  std::vector<int> planning_;           // scratch: vehicles that plan in this hub round
 };
 
 }  // namespace hw

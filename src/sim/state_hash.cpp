@@ -1,42 +1,120 @@
 #include "src/sim/state_hash.hpp"
 
-#include <cstring>
+#include <span>
+
+#include "src/core/state_hasher.hpp"
 
 namespace hw {
 namespace {
 
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, std::size_t n) {
-    const auto* c = static_cast<const unsigned char*>(p);
-    for (std::size_t k = 0; k < n; ++k) {
-      h ^= c[k];
-      h *= 1099511628211ull;
-    }
+void add_state(StateHasher& h, const VehicleState& s) {
+  for (double d : {s.x, s.y, s.theta, s.v, s.omega}) h.add(d);
+}
+
+void add_cell(StateHasher& h, Cell c) {
+  h.add(c.i);
+  h.add(c.j);
+}
+
+void add_trajectory(StateHasher& h, const Trajectory& tr) {
+  h.add(static_cast<std::uint64_t>(tr.steps.size()));
+  for (const TrajStep& s : tr.steps) {
+    add_cell(h, s.s.cell);
+    h.add(s.s.r);
+    h.add(s.t);
+    h.add(s.d);
+    h.add(s.wait);
   }
-  template <class T>
-  void add(const T& v) {
-    bytes(&v, sizeof v);
+}
+
+void add_runtime(StateHasher& h, const VehicleRuntime& r) {
+  add_trajectory(h, r.traj);
+  h.add(static_cast<std::uint64_t>(r.k));
+  h.add(static_cast<std::uint64_t>(r.leg_end));
+  h.add(r.mode);
+  h.add_all(std::span<const int>(r.leg));
+  h.add(r.aim);
+  h.add(r.wait_until);
+  h.add(r.rotate_to);
+  add_cell(h, r.target);
+  h.add(r.has_target);
+  h.add(static_cast<std::uint64_t>(r.next_target));
+  h.add(r.next_plan_at);
+  h.add(r.still_since);
+  h.add(r.odometer);
+  h.add(r.missions);
+  h.add(r.plans);
+  h.add(r.failed_plans);
+  h.add(r.last_arrival);
+  h.add(r.active);
+  h.add(r.inactive_until);
+  h.add(r.failures);
+  h.add(r.active_time);
+  h.add(r.active_distance);
+  h.add(r.best_distance);
+  h.add(r.last_progress);
+  h.add(r.stall_event);
+}
+
+void add_hub(StateHasher& h, const Hub& hub) {
+  const int n = hub.vehicles();
+  for (int v = 0; v < n; ++v) {
+    h.add_all(hub.reserved(v));
+    add_trajectory(h, hub.trajectory(v));
   }
-};
+  const int cells = hub.grid().cells();
+  for (int c = 0; c < cells; ++c) h.add(hub.occupant(c));
+  h.add_all(hub.congestion());
+  h.add(hub.now());
+  h.add(hub.version());
+}
 
 }  // namespace
 
-std::uint64_t state_hash(const Simulator& sim) {
-  Fnv f;
-  const WorldState& w = sim.world();
-  f.add(w.step);
+std::uint64_t state_hash(const WorldState& w, const Dynamics& dyn) {
+  StateHasher h;
+  h.add(w.time);
+  h.add(w.step);
+  h.add(w.round);
+  h.add(static_cast<std::uint64_t>(w.states.size()));
   for (std::size_t v = 0; v < w.states.size(); ++v) {
-    const VehicleState& s = w.states[v];
-    for (double d : {s.x, s.y, s.theta, s.v, s.omega}) f.add(d);
-    const VehicleRuntime& r = w.vehicles[v];
-    f.add(static_cast<int>(r.mode));
-    f.add(r.missions);
-    f.add(r.target.i);
-    f.add(r.target.j);
-    for (int c : sim.hub().reserved(static_cast<int>(v))) f.add(c);
+    add_state(h, w.states[v]);
+    add_runtime(h, w.vehicles[v]);
   }
-  return f.h;
+  add_hub(h, w.hub);
+  for (std::size_t off : w.pub_offset) h.add(static_cast<std::uint64_t>(off));
+  h.add(static_cast<std::uint64_t>(w.pending.size()));
+  for (const PendingRequest& p : w.pending) {
+    h.add(p.due_round);
+    h.add(p.vehicle);
+    h.add_all(std::span<const int>(p.cells));
+  }
+  h.add(w.rng.state());
+  h.add(w.fault_rng.state());
+  const SafetyCounts& s = w.safety;
+  for (long c : {s.reservation_overlaps, s.footprint_outside, s.cannot_stop, s.vehicle_contacts, s.obstacle_contacts})
+    h.add(c);
+  h.add(static_cast<std::uint64_t>(w.stalls.size()));
+  for (const StallEvent& e : w.stalls) {
+    h.add(e.detected_s);
+    h.add(e.cleared_s);
+    h.add_all(std::span<const int>(e.vehicles));
+    for (Cell c : e.cells) add_cell(h, c);
+    h.add(e.open);
+  }
+  h.add(static_cast<std::uint64_t>(w.timeline.size()));
+  for (const TimelinePoint& p : w.timeline) {
+    h.add(p.t);
+    h.add(p.missions);
+    h.add(p.distance);
+    h.add(p.active);
+    h.add(p.violations);
+  }
+  h.add(w.faults_injected);
+  dyn.hash_state(h);
+  return h.value();
 }
+
+std::uint64_t state_hash(const Simulator& sim) { return state_hash(sim.world(), sim.dynamics()); }
 
 }  // namespace hw

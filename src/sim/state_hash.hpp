@@ -1,12 +1,22 @@
 #pragma once
-/// \file A hash of the full simulation state, for determinism checks (as Box2D's determinism test).
+/// \file A hash of the whole mutable state of a run (WorldState plus the dynamics backend's own state), for
+/// determinism checks (as Box2D's determinism test). Wall-time measurements are left out.
 #include <cstdint>
 
+#include "src/core/dynamics.hpp"
 #include "src/sim/simulator.hpp"
+#include "src/sim/world_state.hpp"
 
 namespace hw {
 
-/// FNV-1a hash of time, every vehicle's continuous state (exact bits), mode, mission count and reserved cells.
+/// FNV-1a hash over exact bits of every field of `w` (clock, vehicles' states and executive, hub reservations,
+/// published trajectories, occupants and congestion levels, pending requests, publish offsets, RNG streams,
+/// safety counts, stalls, timeline, fault count) and of `dyn`'s own state (Dynamics::hash_state). Not covered:
+/// the plan-time measurements, the hub's space-time index (derived from the published trajectories) and scratch
+/// buffers and caches of the simulator's parts, which hold nothing that carries from one step to the next.
+std::uint64_t state_hash(const WorldState& w, const Dynamics& dyn);
+
+/// state_hash(sim.world(), sim.dynamics()).
 std::uint64_t state_hash(const Simulator& sim);
 
 }  // namespace hw

@@ -1,5 +1,7 @@
 #pragma once
-/// \file The mutable state of a run (as MuJoCo's mjData beside the constant model): vehicles, hub, clock.
+/// \file The mutable state of a run (as MuJoCo's mjData beside the constant model): clock, vehicles, the hub's
+/// reservations and published trajectories, RNG streams, fault queue, safety counts, stalls and timeline. The
+/// dynamics backend keeps its own internal state (e.g. Box2D bodies) and hashes it itself (Dynamics::hash_state).
 #include <cstdint>
 #include <vector>
 
@@ -7,6 +9,7 @@
 #include "src/core/rng.hpp"
 #include "src/core/trajectory.hpp"
 #include "src/core/vehicle_state.hpp"
+#include "src/sim/safety_monitor.hpp"
 
 namespace hw {
 
@@ -66,17 +69,35 @@ struct TimelinePoint {
   long violations = 0;      ///< safety violations and contacts so far
 };
 
+/// A reservation request the late hub (`faults.hub_delay_rounds`) has not answered yet.
+struct PendingRequest {
+  long due_round = 0;      ///< hub round in which the hub answers it
+  int vehicle = -1;        ///< the requesting vehicle
+  std::vector<int> cells;  ///< cells (dense) asked for, in order
+};
+
 /// Everything that changes during a run.
 struct WorldState {
+  /// The state at time 0 before vehicles are placed: `vehicles` vehicles on `grid` (which must outlive it).
+  WorldState(const Grid& grid, int vehicles)
+      : states(vehicles), vehicles(vehicles), hub(grid, vehicles), pub_offset(vehicles, 0) {}
+
   double time = 0.0;                     ///< simulation time, s
   long step = 0;                         ///< physics steps taken
+  long round = 0;                        ///< hub rounds held
   std::vector<VehicleState> states;      ///< continuous states (contiguous for the dynamics backend)
   std::vector<VehicleRuntime> vehicles;  ///< executive states
+  Hub hub;                               ///< reservations, published trajectories, occupants, congestion levels
+  std::vector<std::size_t> pub_offset;   ///< per vehicle: steps of its traj cut off in its published copy
+  std::vector<PendingRequest> pending;   ///< requests the late hub has not answered yet, in arrival order
   Rng rng;                               ///< mission draws
   Rng fault_rng{0};                      ///< fault draws (separate stream)
+  SafetyCounts safety;                   ///< invariant violations and contacts so far
   std::vector<StallEvent> stalls;        ///< stall events so far
   std::vector<TimelinePoint> timeline;   ///< samples every monitor.timeline_period
   long faults_injected = 0;              ///< failures + delayed grants + lost messages injected
+  double plan_time_total_us = 0.0;       ///< wall time of all plan() calls, microseconds (measured, not hashed)
+  double plan_time_max_us = 0.0;         ///< longest plan() call, microseconds (measured, not hashed)
 };
 
 }  // namespace hw

@@ -39,10 +39,13 @@ TEST(Determinism, SameRunSameHash) {
 }
 
 TEST(Determinism, FinalStateHashesToTheRecordedValue) {
-  constexpr std::uint64_t kRecorded = 0xac0de551324294c0ull;
+  // Re-recorded when state_hash grew to cover the whole WorldState and the backend's state (the run itself did not
+  // change: the old subset of fields still hashes to the old value 0xac0de551324294c0).
+  constexpr std::uint64_t kRecorded = 0x37f69f2640ee2a9dull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: 0x%016llxull\n", static_cast<unsigned long long>(h));
-  EXPECT_EQ(h, kRecorded);
+  EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
+                             "deliberate, set kRecorded to the value printed above and say why in the commit message";
 }
 
 }  // namespace hw

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "src/core/input_error.hpp"
+#include "src/sim/faults.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
 namespace hw {
@@ -98,44 +99,6 @@ TEST(Faults, BadFaultSectionsAreLocatedErrors) {
   EXPECT_THROW(test::sim_from_yaml(std::string(base) + "faults: {lost_grants: 0.1}\n"), InputError);
 }
 
-TEST(StallDetector, ReportsAHeadOnDeadlockOfThePlainPlanner) {
-  // The plain planner ignores the other vehicle: two vehicles meeting head-on never get past each other.
-  auto sim = test::sim_from_yaml(R"(
-grid: {size: 20}
-dynamics: ideal
-vehicles:
-  list:
-    - {start: [2, 5], heading: H, targets: [[9, 5]]}
-    - {start: [9, 5], heading: H, targets: [[2, 5]]}
-planner: {name: astar, replan_after: 2}
-monitor: {stall_after: 10}
-duration: 60
-)");
-  sim->run_until(60.0);
-  const auto& stalls = sim->world().stalls;
-  ASSERT_EQ(stalls.size(), 1u);
-  auto v = stalls[0].vehicles;
-  std::sort(v.begin(), v.end());
-  EXPECT_EQ(v, (std::vector<int>{0, 1}));
-  EXPECT_LT(stalls[0].cleared_s, 0.0);  // still stuck at the end
-  EXPECT_EQ(sim->summary().stalls_open, 1);
-}
-
-TEST(StallDetector, NoStallWhenTheWayIsFree) {
-  auto sim = test::sim_from_yaml(R"(
-grid: {size: 20}
-dynamics: ideal
-vehicles:
-  list:
-    - {start: [1, 1]}
-    - {start: [11, 11]}
-monitor: {stall_after: 10}
-duration: 100
-)");
-  sim->run_until(100.0);
-  EXPECT_TRUE(sim->world().stalls.empty());
-}
-
 }  // namespace hw
 
 namespace hw {
@@ -158,5 +121,67 @@ TEST_P(RigidFleetUnderFaults, NoContactsAndNoViolationsWithBox2D) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Densities, RigidFleetUnderFaults, ::testing::Values(100, 200));
+
+}  // namespace hw
+
+namespace hw {
+namespace {
+
+/// A small fleet with every message fault configured, for the fault model's unit tests.
+std::unique_ptr<Simulator> lossy_fleet(const std::string& faults) {
+  return test::sim_from_yaml("grid: {size: 10}\ndynamics: ideal\nvehicles: {count: 4}\nseed: 2\nfaults: " + faults +
+                             "\n");
+}
+
+}  // namespace
+
+TEST(FaultModel, FailingAFailedVehicleChangesNothing) {
+  auto sim = lossy_fleet("{lost_grant: 0.5}");
+  WorldState w = sim->world();
+  w.time = 2.0;
+  fail_vehicle(w, 1, 3.0);
+  EXPECT_FALSE(w.vehicles[1].active);
+  EXPECT_EQ(w.vehicles[1].inactive_until, 5.0);
+  fail_vehicle(w, 1, 100.0);
+  EXPECT_EQ(w.vehicles[1].inactive_until, 5.0);
+  EXPECT_EQ(w.vehicles[1].failures, 1);
+  EXPECT_EQ(w.faults_injected, 1);
+}
+
+TEST(FaultModel, WithoutAHubDelayARequestIsGrantedAtOnce) {
+  auto sim = lossy_fleet("{lost_grant: 0.5}");
+  WorldState w = sim->world();
+  int cell = -1;
+  for (int c = 0; c < sim->grid().cells() && cell < 0; ++c)
+    if (w.hub.owner(c) < 0) cell = c;
+  send_request(sim->model(), w, 2, std::span<const int>(&cell, 1));
+  EXPECT_TRUE(w.hub.holds(2, cell));
+  EXPECT_TRUE(w.pending.empty());
+}
+
+TEST(FaultModel, LostMessagesAreDrawnFromTheFaultStreamWithTheirProbability) {
+  auto sim = lossy_fleet("{lost_grant: 0.3, lost_release: 0.6}");
+  WorldState w = sim->world();
+  int grants = 0, releases = 0;
+  constexpr int kDraws = 20000;
+  for (int k = 0; k < kDraws; ++k) {
+    grants += grant_reply_lost(sim->model(), w);
+    releases += release_lost(sim->model(), w);
+  }
+  // Binomial: 4 standard deviations are about 0.013 of kDraws here.
+  EXPECT_NEAR(grants / double(kDraws), 0.3, 0.015);
+  EXPECT_NEAR(releases / double(kDraws), 0.6, 0.015);
+  EXPECT_EQ(w.faults_injected, grants + releases);
+  EXPECT_EQ(w.rng.state(), sim->world().rng.state());  // the mission stream is untouched
+}
+
+TEST(FaultModel, WithoutLossesNoFaultDrawIsMade) {
+  auto sim = lossy_fleet("{hub_delay_rounds: 1}");
+  WorldState w = sim->world();
+  EXPECT_FALSE(grant_reply_lost(sim->model(), w));
+  EXPECT_FALSE(release_lost(sim->model(), w));
+  EXPECT_EQ(w.fault_rng.state(), sim->world().fault_rng.state());  // runs without losses draw nothing
+  EXPECT_EQ(w.faults_injected, 0);
+}
 
 }  // namespace hw

@@ -1,0 +1,183 @@
+#include "src/sim/executive.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "src/sim/missions.hpp"
+
+namespace hw {
+namespace {
+
+constexpr double kTimeEps = 1e-9;  // slack when comparing event times with the clock, s
+
+void finish_trajectory(const SimModel& m, WorldState& w, int v) {
+  w.vehicles[v].mode = Mode::Idle;
+  complete_mission_if_arrived(m, w, v);
+  w.vehicles[v].next_plan_at = w.time;
+}
+
+/// Starts the segment at step k of vehicle v's trajectory (a wait, a turn or a leg), or finishes the trajectory.
+void start_segment(const SimModel& m, WorldState& w, int v) {
+  VehicleRuntime& r = w.vehicles[v];
+  const auto& st = r.traj.steps;
+  if (r.k + 1 >= st.size()) {
+    finish_trajectory(m, w, v);
+    return;
+  }
+  const TrajStep& cur = st[r.k];
+  switch (cur.d) {
+    case Decision::Wait:
+      r.mode = Mode::Waiting;
+      r.wait_until = w.time + cur.wait;
+      return;
+    case Decision::Rot:
+      r.mode = Mode::Rotating;
+      r.rotate_to = orient_angle(toggled(cur.s.r));
+      return;
+    default: {
+      std::size_t e = r.k;
+      while (!ends_leg(r.traj, e)) ++e;
+      r.leg_end = e + 1;
+      r.leg.clear();
+      for (std::size_t k = r.k; k <= r.leg_end; ++k) r.leg.push_back(m.grid.index(st[k].s.cell));
+      r.aim = 0;
+      r.mode = Mode::Moving;
+      r.still_since = w.time;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+double along_to_w(const SimModel& m, const WorldState& w, int v) {
+  const VehicleRuntime& r = w.vehicles[v];
+  const VehicleState& s = w.states[v];
+  const Cell wc = m.grid.cell(r.leg.back());
+  const Dir d = move_dir(r.traj.steps[r.k].d);
+  const int sign = (d == Dir::E || d == Dir::N) ? 1 : -1;
+  return is_horizontal(d) ? m.grid.ahead(s.x, cell_centre(wc.i), sign) : m.grid.ahead(s.y, cell_centre(wc.j), sign);
+}
+
+bool wants_plan(const SimModel& m, const WorldState& w, int v) {
+  const VehicleRuntime& r = w.vehicles[v];
+  if (!r.active || !r.has_target || w.time < r.next_plan_at) return false;
+  if (r.mode == Mode::Idle) return true;
+  // Stalled: in a leg, at rest, not moved for t-hat.
+  return r.mode == Mode::Moving && w.states[v].v == 0.0 && w.time - r.still_since >= m.opt.replan_after - kTimeEps;
+}
+
+void refresh_estimate(const SimModel& m, WorldState& w, int v) {
+  const VehicleRuntime& r = w.vehicles[v];
+  if (r.mode != Mode::Moving || w.states[v].v != 0.0 || r.leg.size() < 2) return;
+  const int n = static_cast<int>(r.leg.size()) - 1;
+  const int done = std::clamp(static_cast<int>(std::lround(n - along_to_w(m, w, v))), 0, n);  // cells of the leg
+  const std::size_t k = r.k + done;
+  const std::size_t offset = w.pub_offset[v];
+  const Trajectory& pub = w.hub.trajectory(v);
+  if (k + 1 >= r.traj.steps.size() || k < offset || k - offset >= pub.steps.size()) return;
+  if (w.time - pub.steps[k - offset].t <= kLateRepublish) return;
+  Trajectory tail;
+  tail.steps.assign(r.traj.steps.begin() + static_cast<std::ptrdiff_t>(k), r.traj.steps.end());
+  retime(tail, w.time, m.sc.limits);
+  w.hub.publish(v, std::move(tail));
+  w.pub_offset[v] = k;
+}
+
+void publish_draft(WorldState& w, int v, PlanResult res) {
+  VehicleRuntime& r = w.vehicles[v];
+  if (res.found && !res.trajectory.steps.empty()) {
+    ++r.plans;
+    w.hub.publish(v, std::move(res.trajectory));
+  } else {
+    ++r.failed_plans;
+  }
+}
+
+void adopt_plan(const SimModel& m, WorldState& w, int v, PlanResult res, DiscreteState start) {
+  VehicleRuntime& r = w.vehicles[v];
+  if (!res.found || res.trajectory.steps.empty()) {
+    // No path within the search bound: wait where we are and retry later.
+    ++r.failed_plans;
+    r.mode = Mode::Idle;
+    r.next_plan_at = w.time + m.opt.replan_after;
+    Trajectory stay;
+    stay.steps.push_back({start, w.time, Decision::Wait, 0.0});
+    w.hub.publish(v, stay);
+    r.traj = std::move(stay);
+    return;
+  }
+  ++r.plans;
+  w.hub.publish(v, res.trajectory);
+  w.pub_offset[v] = 0;
+  r.traj = std::move(res.trajectory);
+  r.k = 0;
+  r.still_since = w.time;
+  start_segment(m, w, v);
+}
+
+void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals) {
+  for (int v = 0; v < m.sc.vehicle_count; ++v) {
+    const VehicleRuntime& r = w.vehicles[v];
+    const VehicleState& s = w.states[v];
+    MotionGoal& g = goals[v];
+    const Cell here = m.grid.cell_at(s.x, s.y);
+    switch (r.mode) {
+      case Mode::Moving: {
+        const Cell a = m.grid.cell(r.leg[r.aim]);
+        const Dir d = move_dir(r.traj.steps[r.k].d);
+        const Orient ax = r.traj.steps[r.k].s.r;
+        g = {MotionGoal::Kind::Translate, ax, (d == Dir::E || d == Dir::N) ? 1 : -1, cell_centre(a.i),
+             cell_centre(a.j), orient_angle(ax)};
+        break;
+      }
+      case Mode::Rotating:
+        g = {MotionGoal::Kind::Rotate, orient_of(s.theta), 1, cell_centre(here.i), cell_centre(here.j), r.rotate_to};
+        break;
+      default:
+        g = {MotionGoal::Kind::Hold, orient_of(s.theta), 1, cell_centre(here.i), cell_centre(here.j),
+             orient_angle(orient_of(s.theta))};
+        break;
+    }
+  }
+}
+
+void advance_executors(const SimModel& m, WorldState& w, std::span<const VehicleState> before) {
+  const double tol = m.arrive_tol;
+  const double rest = m.rest_tol;
+  for (int v = 0; v < m.sc.vehicle_count; ++v) {
+    VehicleRuntime& r = w.vehicles[v];
+    const VehicleState& s = w.states[v];
+    const double moved = std::abs(m.grid.delta(before[v].x, s.x)) + std::abs(m.grid.delta(before[v].y, s.y));
+    r.odometer += moved;
+    if (!r.active) continue;  // a failed vehicle's executive is frozen: it only comes to rest
+    r.active_time += m.sc.dt;
+    r.active_distance += moved;
+    // Chain segments that end this step (a turn may start right after a leg ends).
+    for (int chained = 0; chained < kMaxSegmentsPerStep; ++chained) {
+      bool done = false;
+      switch (r.mode) {
+        case Mode::Moving:
+          if (moved > tol || std::abs(s.v) > rest) r.still_since = w.time;
+          done = r.aim + 1 == static_cast<int>(r.leg.size()) && std::abs(along_to_w(m, w, v)) <= tol &&
+                 std::abs(s.v) <= rest;
+          if (done) r.k = r.leg_end;
+          break;
+        case Mode::Rotating:
+          done = std::abs(s.theta - r.rotate_to) <= tol && std::abs(s.omega) <= rest;
+          if (done) ++r.k;
+          break;
+        case Mode::Waiting:
+          done = w.time >= r.wait_until - kTimeEps;
+          if (done) ++r.k;
+          break;
+        case Mode::Idle:
+          break;
+      }
+      if (!done) break;
+      start_segment(m, w, v);
+    }
+  }
+}
+
+}  // namespace hw

@@ -1,0 +1,44 @@
+#pragma once
+/// \file The vehicle executive: adopting plans, the controllers (what each vehicle asks of the dynamics), the
+/// executors (arrivals at break points, ends of turns and waits, odometry) and the re-publishing of held-up
+/// vehicles' trajectories.
+#include <span>
+#include <vector>
+
+#include "src/core/planner.hpp"
+#include "src/sim/sim_model.hpp"
+#include "src/sim/world_state.hpp"
+
+namespace hw {
+
+/// A vehicle held up this long behind its published times gets its trajectory re-published, s.
+inline constexpr double kLateRepublish = 0.5;
+/// At most this many segments end in one step (a leg, then a turn, ...): bounds the chaining loop.
+inline constexpr int kMaxSegmentsPerStep = 4;
+
+/// Moving: remaining distance of vehicle v to its leg's break point w along the direction of travel, cells.
+double along_to_w(const SimModel& m, const WorldState& w, int v);
+
+/// True when vehicle v should plan in this hub round: idle with a target, or stalled in a leg for t-hat.
+bool wants_plan(const SimModel& m, const WorldState& w, int v);
+
+/// A held-up vehicle (at rest inside a leg) falls behind its published times, and planners that predict
+/// encounters (AHA) would no longer see it: re-publishes the rest of its trajectory timed from now when it is
+/// more than kLateRepublish behind. The executed trajectory is untouched.
+void refresh_estimate(const SimModel& m, WorldState& w, int v);
+
+/// An early round of iterative planning: publishes the result so the others see it; executes nothing.
+void publish_draft(WorldState& w, int v, PlanResult res);
+
+/// The binding plan of vehicle v, planned from `start`: publishes and starts executing it; without a path the
+/// vehicle waits where it is and retries after t-hat.
+void adopt_plan(const SimModel& m, WorldState& w, int v, PlanResult res, DiscreteState start);
+
+/// Controllers: fills `goals` (one per vehicle) with what each vehicle asks of the dynamics this step.
+void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals);
+
+/// Executors, after the dynamics step: odometry, then the segments that ended (chained), starting the next ones;
+/// `before` holds the states before the step.
+void advance_executors(const SimModel& m, WorldState& w, std::span<const VehicleState> before);
+
+}  // namespace hw

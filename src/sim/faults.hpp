@@ -1,0 +1,33 @@
+#pragma once
+/// \file Fault injection (`faults:`): failed vehicles stop inside their reservation and fall silent; a late hub
+/// answers requests some rounds late; grant replies and release messages get lost. Every draw uses `w.fault_rng`.
+#include <span>
+
+#include "src/sim/sim_model.hpp"
+#include "src/sim/world_state.hpp"
+
+namespace hw {
+
+/// Fails vehicle v for `duration` s (infinity: for good), unless it is failed already.
+void fail_vehicle(WorldState& w, int v, double duration);
+
+/// Start of a hub round: fires scheduled failures due in this round, brings back vehicles whose failure is over
+/// and draws random failures (`faults.random_failures`).
+void update_faults(const SimModel& m, WorldState& w);
+
+/// `faults.inactive_every`: fails vehicle v after every N-th mission (call when a mission was completed).
+void fail_after_mission_if_due(const SimModel& m, WorldState& w, int v);
+
+/// The late hub answers, in arrival order, every pending request whose delay is over.
+void process_due_requests(WorldState& w);
+
+/// Vehicle v asks the hub for `cells`: granted now, or queued for `faults.hub_delay_rounds` rounds.
+void send_request(const SimModel& m, WorldState& w, int v, std::span<const int> cells);
+
+/// True when the reply to a request just sent is lost (`faults.lost_grant`): the vehicle does not learn of it.
+bool grant_reply_lost(const SimModel& m, WorldState& w);
+
+/// True when a release message is lost (`faults.lost_release`): the hub keeps the cells until the next round.
+bool release_lost(const SimModel& m, WorldState& w);
+
+}  // namespace hw

@@ -1,0 +1,79 @@
+#include "src/sim/stall_detector.hpp"
+
+#include <algorithm>
+
+namespace hw {
+
+void note_progress(const SimModel& m, WorldState& w, int v) {
+  VehicleRuntime& r = w.vehicles[v];
+  const VehicleState& s = w.states[v];
+  r.best_distance = r.has_target ? m.grid.manhattan(m.grid.cell_at(s.x, s.y), r.target) : 0;
+  r.last_progress = w.time;
+}
+
+void update_stalls(const SimModel& m, WorldState& w) {
+  const Grid& grid = m.grid;
+  const double after = m.sc.monitor.stall_after;
+  const int n = m.sc.vehicle_count;
+  auto stalled = [&](int v) {
+    const VehicleRuntime& r = w.vehicles[v];
+    return r.active && r.has_target && w.time - r.last_progress >= after;
+  };
+  for (int v = 0; v < n; ++v) {
+    VehicleRuntime& r = w.vehicles[v];
+    const VehicleState& s = w.states[v];
+    if (!r.active || !r.has_target) {
+      r.last_progress = w.time;
+    } else {
+      const int d = grid.manhattan(grid.cell_at(s.x, s.y), r.target);
+      if (d < r.best_distance) {
+        r.best_distance = d;
+        r.last_progress = w.time;
+      }
+    }
+    if (r.stall_event >= 0 && !stalled(v)) {
+      StallEvent& e = w.stalls[r.stall_event];
+      if (--e.open == 0) e.cleared_s = w.time;
+      r.stall_event = -1;
+    }
+  }
+  // New stalled vehicles join the event of a stalled neighbour, or open a new one with their stalled neighbours.
+  std::vector<int> group;
+  for (int v = 0; v < n; ++v) {
+    if (!stalled(v) || w.vehicles[v].stall_event >= 0) continue;
+    group.assign(1, v);
+    int event = -1;
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      const VehicleState& s = w.states[group[k]];
+      const Cell c = grid.cell_at(s.x, s.y);
+      for (Dir d : {Dir::N, Dir::S, Dir::E, Dir::W}) {
+        Cell nb;
+        if (!grid.neighbor(c, d, nb)) continue;
+        const int u = w.hub.occupant(grid.index(nb));
+        if (u < 0 || !stalled(u)) continue;
+        if (w.vehicles[u].stall_event >= 0) {
+          event = w.vehicles[u].stall_event;
+          continue;
+        }
+        if (std::find(group.begin(), group.end(), u) == group.end()) group.push_back(u);
+      }
+    }
+    if (event < 0) {
+      if (w.stalls.size() >= kMaxStallEvents) return;
+      event = static_cast<int>(w.stalls.size());
+      w.stalls.push_back({w.time, -1.0, {}, {}, 0});
+    }
+    StallEvent& e = w.stalls[event];
+    for (int u : group) {
+      const VehicleState& s = w.states[u];
+      if (std::find(e.vehicles.begin(), e.vehicles.end(), u) == e.vehicles.end()) {  // a vehicle may rejoin
+        e.vehicles.push_back(u);
+        e.cells.push_back(grid.cell_at(s.x, s.y));
+      }
+      ++e.open;
+      w.vehicles[u].stall_event = event;
+    }
+  }
+}
+
+}  // namespace hw

@@ -1,0 +1,23 @@
+#pragma once
+/// \file Stall detector (`monitor.stall_after`): groups of neighbouring vehicles that have not got closer to their
+/// targets for a while, reported as StallEvents in `w.stalls` and cleared when the last member progresses.
+#include <vector>
+
+#include "src/sim/sim_model.hpp"
+#include "src/sim/world_state.hpp"
+
+namespace hw {
+
+/// The detector looks at the fleet once every this many hub rounds (1 s at the default 0.1 s hub period).
+inline constexpr long kStallCheckRounds = 10;
+/// At most this many stall events are recorded (bounds the run report).
+inline constexpr std::size_t kMaxStallEvents = 10000;
+
+/// Restarts vehicle v's progress clock: its current distance to its target is the best so far.
+void note_progress(const SimModel& m, WorldState& w, int v);
+
+/// Updates each vehicle's progress, closes events whose members all progressed again, and groups newly stalled
+/// vehicles with their stalled neighbours (by the hub's occupant map) into new or existing events.
+void update_stalls(const SimModel& m, WorldState& w);
+
+}  // namespace hw

@@ -1,0 +1,72 @@
+// The simulator's loop: hub rounds every hub period, the timeline's sampling period, the progress callback.
+#include <gtest/gtest.h>
+
+#include "tests/sim/sim_test_util.hpp"
+
+namespace hw {
+namespace {
+
+constexpr const char* kFleet = R"(
+grid: {size: 12}
+dynamics: ideal
+vehicles: {count: 10}
+hub: {period: 0.2}
+monitor: {timeline_period: 2}
+seed: 5
+duration: 10
+)";
+
+}  // namespace
+
+TEST(Simulator, HoldsAHubRoundEveryHubPeriod) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(1.0);  // 100 steps of 0.01 s; rounds at steps 0, 20, 40, 60, 80
+  EXPECT_EQ(sim->world().round, 5);
+  EXPECT_EQ(sim->world().step, 100);
+  EXPECT_DOUBLE_EQ(sim->world().time, 1.0);
+  sim->step();
+  EXPECT_EQ(sim->world().round, 6);  // step 100 starts with a round
+}
+
+TEST(Simulator, SamplesTheTimelineEveryTimelinePeriod) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(10.0);
+  const auto& tl = sim->world().timeline;
+  ASSERT_EQ(tl.size(), 5u);
+  for (std::size_t k = 0; k < tl.size(); ++k) EXPECT_NEAR(tl[k].t, 2.0 * (k + 1), 1e-9);
+  EXPECT_EQ(tl.back().missions, sim->summary().missions_completed);
+  EXPECT_EQ(tl.back().active, 10);
+}
+
+TEST(Simulator, CallsProgressEveryThousandSteps) {
+  auto sim = test::sim_from_yaml(kFleet);
+  int calls = 0;
+  double last = 0.0;
+  sim->run_until(25.0, [&](const Simulator& s) {
+    ++calls;
+    last = s.world().time;
+  });
+  EXPECT_EQ(calls, 2);
+  EXPECT_DOUBLE_EQ(last, 20.0);
+}
+
+TEST(Simulator, SummaryAddsUpTheVehicles) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(10.0);
+  const RunSummary s = sim->summary();
+  long missions = 0, plans = 0;
+  double dist = 0.0, time = 0.0;
+  for (const VehicleRuntime& r : sim->world().vehicles) {
+    missions += r.missions;
+    plans += r.plans;
+    dist += r.active_distance;
+    time += r.active_time;
+  }
+  EXPECT_GT(missions, 0);
+  EXPECT_EQ(s.missions_completed, missions);
+  EXPECT_EQ(s.plans, plans);
+  EXPECT_DOUBLE_EQ(s.avg_speed, dist / time);
+  EXPECT_DOUBLE_EQ(s.throughput, missions / 10.0);
+}
+
+}  // namespace hw

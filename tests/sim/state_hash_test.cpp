@@ -1,0 +1,100 @@
+// The final-state hash covers the whole mutable state: each test changes one piece of state that the old hash
+// left out and checks that the hash sees it.
+#include <gtest/gtest.h>
+
+#include "physics/box2d_dynamics.hpp"
+#include "src/sim/state_hash.hpp"
+#include "tests/sim/sim_test_util.hpp"
+
+namespace hw {
+namespace {
+
+constexpr const char* kFleet = R"(
+grid: {size: 12}
+dynamics: ideal
+vehicles: {count: 20}
+planner: {name: astar, congestion: {enabled: true}}
+faults: {hub_delay_rounds: 2, lost_grant: 0.1}
+seed: 11
+duration: 10
+)";
+
+}  // namespace
+
+TEST(StateHash, ACopyOfTheStateHashesTheSame) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  const WorldState copy = sim->world();
+  EXPECT_EQ(state_hash(copy, sim->dynamics()), state_hash(*sim));
+}
+
+TEST(StateHash, SeesTheMissionStream) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  WorldState w = sim->world();
+  w.rng.next();
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+}
+
+TEST(StateHash, SeesTheFaultStream) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  WorldState w = sim->world();
+  w.fault_rng.next();
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+}
+
+TEST(StateHash, SeesOneCongestionLevel) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  WorldState w = sim->world();
+  w.hub.congestion_mut()[0] += 0.25;
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+}
+
+TEST(StateHash, SeesThePendingRequestsOfTheLateHub) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  WorldState w = sim->world();
+  ASSERT_FALSE(w.pending.empty()) << "the late hub should have requests in flight";
+  w.pending.back().due_round += 1;
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+}
+
+TEST(StateHash, SeesAPublishOffset) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  WorldState w = sim->world();
+  w.pub_offset[3] += 1;
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+}
+
+TEST(StateHash, SeesOneBox2dBodysVelocity) {
+  DynamicsDef def;
+  def.grid = Grid(10, true);
+  const std::vector<VehicleState> start = {{2.5, 2.5, 0.0, 0.0, 0.0}, {6.5, 6.5, 0.0, 0.0, 0.0}};
+  Box2dDynamics a(def, ParamSet{});
+  Box2dDynamics b(def, ParamSet{});
+  a.reset(start);
+  b.reset(start);
+  StateHasher ha, hb;
+  a.hash_state(ha);
+  b.hash_state(hb);
+  ASSERT_EQ(ha.value(), hb.value());
+  b.set_body_velocity_for_test(1, 0.0, 0.0, 1e-3);  // only the body, not its tracking reference
+  StateHasher hb2;
+  b.hash_state(hb2);
+  EXPECT_NE(hb2.value(), ha.value());
+}
+
+TEST(StateHash, SeesTheBox2dBodiesThroughTheSimulatorHash) {
+  auto a = test::sim_from_yaml(kFleet, {{"dynamics", "box2d"}});
+  a->run_until(1.0);
+  DynamicsDef def;
+  def.grid = a->grid();
+  Box2dDynamics other(def, ParamSet{});  // same world state, a backend whose bodies are elsewhere
+  other.reset(std::vector<VehicleState>(a->world().states.size()));
+  EXPECT_NE(state_hash(a->world(), other), state_hash(*a));
+}
+
+}  // namespace hw

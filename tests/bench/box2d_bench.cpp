@@ -4,12 +4,12 @@
 // The fleet: one vehicle per random cell, heading east; in half of the rows (random) every vehicle drives 20 cells
 // east and again (all of a row in lock step, so nobody touches), in the other rows they hold their cells.
 // backend_step/L/sleep:0 is the backend with sleeping off (every body integrated every step, as before).
-// Reports the median and p99 of single steps and, per step, the fraction of bodies Box2D integrated (awake).
+// Reports the median and p99 CPU time of single steps (this thread's CPU clock) and, per step, the fraction of bodies Box2D integrated (awake).
 // Not part of ctest: build/tests/box2d_bench [--benchmark_filter=10000]
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -22,6 +22,13 @@ namespace hw {
 namespace {
 
 constexpr double kLeg = 20.0;  // cells a moving vehicle drives before it is sent on again
+
+/// CPU time of this thread, µs (robust to other jobs on a shared machine, unlike wall time).
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
 
 struct Fleet {
   DynamicsDef def;
@@ -70,16 +77,15 @@ void backend_step(benchmark::State& state) {
   std::vector<double> us;
   us.reserve(1 << 16);
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_us();
     dyn.step(f.goals, f.def.dt, f.states);
-    const auto t1 = std::chrono::steady_clock::now();
-    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    us.push_back(thread_cpu_us() - t0);
     f.retarget(dyn.arrive_tol());
   }
   std::sort(us.begin(), us.end());
   if (!us.empty()) {
-    state.counters["median_us"] = us[us.size() / 2];
-    state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+    state.counters["median_cpu_us"] = us[us.size() / 2];
+    state.counters["p99_cpu_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
     state.counters["awake"] = static_cast<double>(dyn.awake_body_steps() - awake0) /
                               (static_cast<double>(us.size()) * static_cast<double>(f.states.size()));
     state.counters["pairs"] = static_cast<double>(dyn.contact_pairs());
@@ -93,10 +99,15 @@ void box2d_alone_step(benchmark::State& state) {
   def.grid = size;
   def.boxes = std::lround(0.25 * size * size);
   long steps = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (auto _ : state) steps += box2d_alone_run(def, 1.0);  // world built once per 100 steps (~1 step's cost)
-  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  state.counters["mean_us_per_step"] = steps > 0 ? us / static_cast<double>(steps) : 0.0;
+  std::vector<double> us;
+  for (auto _ : state) {
+    const double t0 = thread_cpu_us();
+    const long n = box2d_alone_run(def, 1.0);  // world built once per 100 steps (about one step's cost)
+    us.push_back((thread_cpu_us() - t0) / static_cast<double>(n));
+    steps += n;
+  }
+  std::sort(us.begin(), us.end());
+  if (!us.empty()) state.counters["median_cpu_us_per_step"] = us[us.size() / 2];
 }
 
 }  // namespace

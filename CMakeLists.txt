@@ -22,7 +22,6 @@ endif()
 
 find_package(box2d 2.4 REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)

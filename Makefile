@@ -2,14 +2,14 @@
 SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= $(shell nproc)
-PACKAGES := cmake g++ make pkg-config libbox2d-dev libosmesa6-dev libstb-dev libyaml-cpp-dev libeigen3-dev \
+PACKAGES := cmake g++ make pkg-config libbox2d-dev libosmesa6-dev libstb-dev libyaml-cpp-dev \
   libgtest-dev libgmock-dev ffmpeg libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox parallel
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test deps build clean sanitize fuzz soak
+.PHONY: demo test deps configure build clean sanitize fuzz soak
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -18,11 +18,16 @@ deps:
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
 
-build: deps
+configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+
+# Everything: libraries, the highways CLI, every test binary and the microbenchmarks.
+build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# The demo builds only what it runs: the highways binary (no test binaries).
+demo: configure
+	@cmake --build $(BUILD) --target highways -j $(JOBS)
 	@mkdir -p out
 	./$(BUILD)/highways run scenarios/default.yaml --json out/default.json
 	@echo "summary: out/default.json"

@@ -51,6 +51,7 @@ TEST_P(FleetSeeds, EveryPlannerWithCongestionAvoidanceHasNoSafetyViolations) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, FleetSeeds, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(Seeds, FleetSeeds, ::testing::Values(1, 2, 3),
+                         [](const ::testing::TestParamInfo<int>& info) { return "seed" + std::to_string(info.param); });
 
 }  // namespace hw

@@ -9,7 +9,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test deps configure build clean sanitize fuzz soak
+.PHONY: demo test deps configure build clean sanitize fuzz soak ci-long
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -38,8 +38,18 @@ demo: configure
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	@# On CI (CI=true) the sanitizer build runs as well: about 15 more minutes on 2 cores.
-	@if [ "$$CI" = "true" ]; then $(MAKE) --no-print-directory sanitize; fi
+	@# On CI (CI=true) the long targets run too, so none of them can rot unnoticed (docs/reliability.md).
+	@if [ "$$CI" = "true" ]; then $(MAKE) --no-print-directory ci-long; fi
+
+# What CI runs after the normal suite: the sanitizer build and suite, 30 s of fuzzing, the quick mutants (once
+# that target exists) and a 5-minute-simulated soak. Measured in docs/reliability.md ("What CI runs").
+ci-long:
+	$(MAKE) --no-print-directory sanitize
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30
+	@# HOOK (mutants): the safety-net issue adds `make mutants`; CI runs its quickest form once the target exists.
+	@if grep -q '^mutants:' $(firstword $(MAKEFILE_LIST)); then $(MAKE) --no-print-directory mutants MUTANTS=quick; \
+	else echo "ci: no mutants target yet, skipped"; fi
+	$(MAKE) --no-print-directory soak SOAK_SECONDS=300
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of everything, then the whole test suite.
 sanitize: deps
@@ -60,9 +70,11 @@ fuzz: deps
 	  -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus tests/fuzz/corpus
 	@echo "fuzz: no crash in $(FUZZ_SECONDS) s; copy any file from build-fuzz/artifacts/ to tests/fuzz/regressions/"
 
-# One hour simulated at density 0.5 with Box2D, AHA and injected faults (scenarios/soak.yaml); not part of CI.
+# One hour simulated at density 0.5 with Box2D, AHA and injected faults (scenarios/soak.yaml), or only its first
+# SOAK_SECONDS simulated seconds (CI: SOAK_SECONDS=300).
+SOAK_SECONDS ?=
 soak: build
-	HIGHWAYS_SOAK=1 ./$(BUILD)/tests/sim_tests --gtest_filter='Soak.*'
+	HIGHWAYS_SOAK=1 $(if $(SOAK_SECONDS),HIGHWAYS_SOAK_SECONDS=$(SOAK_SECONDS)) ./$(BUILD)/tests/sim_tests --gtest_filter='Soak.*'
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz out

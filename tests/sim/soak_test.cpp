@@ -1,4 +1,5 @@
-// The soak (`make soak`, not in the default suite): scenarios/soak.yaml for its full hour. Zero violations, zero
+// The soak (`make soak`, not in the default suite): scenarios/soak.yaml for its full hour, or for the first
+// HIGHWAYS_SOAK_SECONDS simulated seconds (`make soak SOAK_SECONDS=300`, as CI runs it). Zero violations, zero
 // contacts, and at least one completed mission in every 60-second window. Skipped unless HIGHWAYS_SOAK=1.
 #include <gtest/gtest.h>
 
@@ -6,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "src/app/setup.hpp"
 
@@ -15,10 +17,16 @@ TEST(Soak, OneHourDenseFleetWithFaults) {
   if (!std::getenv("HIGHWAYS_SOAK")) GTEST_SKIP() << "set HIGHWAYS_SOAK=1 (make soak) to run the one-hour soak";
   const auto path = std::filesystem::path(HIGHWAYS_SOURCE_DIR) / "scenarios" / "soak.yaml";
   const Scenario sc = load_scenario(path.string());
+  double duration = sc.duration;  // s
+  if (const char* secs = std::getenv("HIGHWAYS_SOAK_SECONDS")) {
+    duration = std::stod(secs);
+    ASSERT_TRUE(duration >= 60.0 && duration <= sc.duration) << "HIGHWAYS_SOAK_SECONDS=" << secs << ": want 60.."
+                                                             << sc.duration;
+  }
   auto sim = make_simulator(sc);
   const auto t0 = std::chrono::steady_clock::now();
   long last_missions = 0;
-  for (double t = 60.0; t <= sc.duration + 1e-9; t += 60.0) {
+  for (double t = 60.0; t <= duration + 1e-9; t += 60.0) {
     sim->run_until(t);
     const RunSummary s = sim->summary();
     EXPECT_GT(s.missions_completed, last_missions) << "no mission completed in the window ending at " << t << " s";

@@ -1,6 +1,8 @@
 #pragma once
 /// \file The Adaptive Highways Algorithm (paper Eq. 6): a time-augmented A* that prices predicted encounters
 /// with the other vehicles' published trajectories by type, using the hub's per-cell space-time index.
+#include <vector>
+
 #include "planning/search_engine.hpp"
 #include "src/core/planner.hpp"
 
@@ -29,10 +31,24 @@ class AhaPlanner final : public Planner {
   /// Fastest path with encounter costs, waits allowed within the horizon.
   PlanResult plan(const PlanRequest& request, const Hub& hub) override;
 
+  /// Another vehicle's stay in the cell being expanded: start (s, absolute), owner and decision.
+  struct NearStay {
+    double a_in;  ///< start of the stay (final rests: not before now), s
+    int vehicle;  ///< owner
+    Decision d;   ///< its decision in the cell
+  };
+  /// Per-expansion buffer of the search's cost policy.
+  struct Scratch {
+    int cell = -1;               ///< cell of the state being expanded (dense index)
+    double t_from = 0.0;         ///< its time relative to the start of the search, s
+    std::vector<NearStay> near;  ///< stays there that end late enough to overlap a step from t_from
+  };
+
  private:
   AhaParams p_;
   SearchEngine engine_;
   SearchResult result_;
+  Scratch scratch_;
 };
 
 /// Encounter cost (s) of vehicle `self` staying in `cell` from t_from to t_to (absolute times, s) with decision d,

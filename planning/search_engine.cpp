@@ -1,6 +1,11 @@
 #include "planning/search_engine.hpp"
 
+#include <sys/mman.h>
+
 #include <cstdlib>
+#include <limits>
+#include <memory>
+#include <new>
 
 #include "planning/distance_table.hpp"
 
@@ -15,39 +20,55 @@ double grid_heuristic(const Grid& grid, const Limits& lim, DiscreteState s, Cell
 }
 
 void SearchEngine::prepare(std::size_t states) {
-  if (g_.size() < states) {
-    g_.resize(states);
-    t_.resize(states);
-    parent_.resize(states);
-    dec_.resize(states);
-    stamp_.assign(states, 0);
+  if (st_size_ < states) {
+    // A table of more than a huge page goes on huge pages: a search touches states scattered over all of it.
+    constexpr std::size_t kHugePage = std::size_t{2} << 20;
+    const std::size_t want = states * sizeof(State);
+    const std::size_t align = want >= kHugePage ? kHugePage : 64;
+    const std::size_t bytes = (want + align - 1) / align * align;
+    st_.reset();
+    st_size_ = 0;
+    void* p = std::aligned_alloc(align, bytes);
+    if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    if (align == kHugePage) madvise(p, bytes, MADV_HUGEPAGE);  // a hint only: ignored where unsupported
+#endif
+    State* table = static_cast<State*>(p);
+    std::uninitialized_fill_n(table, states, State{0.0, 0.0f, -1, 0, 0});
+    st_.reset(table);
+    st_size_ = states;
     gen_ = 0;
   }
   ++gen_;
   if (gen_ >= 0x7fffffffu) {  // stamps 2*gen and 2*gen+1 must not wrap
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (std::size_t k = 0; k < st_size_; ++k) st_[k].stamp = 0;
     gen_ = 1;
   }
 }
 
-double SearchEngine::heuristic(const Grid& grid, int cell, int r, int m, Cell goal) const {
-  const Cell c = grid.cell(cell);
-  const int dx = std::abs(grid.idelta(c.i, goal.i));
-  const int dy = std::abs(grid.idelta(c.j, goal.j));
-  if (dx == 0 && dy == 0) return 0.0;  // at the goal (its final stop is already in g)
-  const bool horiz = r == static_cast<int>(Orient::H);
-  const bool turn = (dx != 0 && dy != 0) || (dx != 0 && !horiz) || (dy != 0 && horiz);
-  // Maps with obstacles: exact (breadth-first) distance instead of Manhattan; +inf when unreachable.
-  const double cells_to_go = grid.has_obstacles() ? map_distance(grid, c, goal) : dx + dy;
-  double h = cells_to_go * t_move_ + (turn ? t_turn_ : 0.0);
-  if (timed_) {
-    // Every leg pays an acceleration and a deceleration; a leg under way has paid its acceleration.
-    const int legs = (dx != 0) + (dy != 0);
-    const bool along = m != 0 && ((horiz && dx != 0) || (!horiz && dy != 0));
-    if (along) h += acc_ + 2.0 * acc_ * (legs - 1);
-    else h += (m != 0 ? acc_ : 0.0) + 2.0 * acc_ * legs;
+void SearchEngine::prepare_grid(const Grid& grid) {
+  if (grid_ready_ && grid_id_ == grid.id()) return;
+  grid_ready_ = true;
+  grid_id_ = grid.id();
+  const int cells = grid.cells();
+  coord_.resize(cells);
+  nbr_.assign(static_cast<std::size_t>(cells) * 4, -1);
+  for (int c = 0; c < cells; ++c) {
+    const Cell here = grid.cell(c);
+    coord_[c] = here;
+    for (Dir d : {Dir::N, Dir::S, Dir::E, Dir::W}) {
+      Cell n;
+      if (grid.neighbor(here, d, n)) nbr_[c * 4 + static_cast<int>(d)] = grid.index(n);
+    }
   }
-  return h;
+  hx_.resize(grid.width());
+  hy_.resize(grid.height());
+}
+
+void SearchEngine::prepare_goal(const Grid& grid, Cell goal) {
+  for (int i = 0; i < grid.width(); ++i) hx_[i] = std::abs(grid.idelta(i, goal.i));
+  for (int j = 0; j < grid.height(); ++j) hy_[j] = std::abs(grid.idelta(j, goal.j));
+  dist_ = grid.has_obstacles() ? distance_table_for(grid).to(goal).data() : nullptr;
 }
 
 }  // namespace hw

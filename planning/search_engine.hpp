@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <limits>
 #include <vector>
 
@@ -58,6 +60,7 @@ double grid_heuristic(const Grid& grid, const Limits& lim, DiscreteState s, Cell
 ///   double penalty(const StepQuery& q) const;         // extra cost >= 0, s
 /// and optionally
 ///   double final_stay(int cell, Decision d_in, double t) const;  // extra cost of resting in the goal from t, s
+///   void expand(int cell, double t) const;  // called once per expanded state (cell, time) before its steps
 class SearchEngine {
  public:
   /// Runs one search; the result's vectors are reused (pass the same object every time).
@@ -71,23 +74,66 @@ class SearchEngine {
     double g;
     int id;
   };
+  // Everything the search keeps per state, in one record (one cache line touched per state, not five).
+  struct State {
+    double g;             // cost so far, s
+    float t;              // time reached, relative to the start of the search, s
+    int parent;           // dense id of the predecessor (-1 at the start)
+    std::uint32_t stamp;  // 2*gen: seen this search, 2*gen+1: closed
+    std::uint8_t dec;     // decision that reached the state
+  };
   void prepare(std::size_t states);
-  double heuristic(const Grid& grid, int cell, int r, int m, Cell goal) const;
+  void prepare_grid(const Grid& grid);
+  void prepare_goal(const Grid& grid, Cell goal);
+  double heuristic(int cell, int r, int m) const;
 
-  std::vector<double> g_;
-  std::vector<float> t_;
-  std::vector<int> parent_;
-  std::vector<std::uint8_t> dec_;
-  std::vector<std::uint32_t> stamp_;  // 2*gen: seen this search, 2*gen+1: closed
+  struct FreeStates {
+    void operator()(State* p) const { std::free(p); }
+  };
+  std::unique_ptr<State[], FreeStates> st_;  // state table, on huge pages where the system allows (fewer TLB misses)
+  std::size_t st_size_ = 0;
   std::vector<Node> heap_;
   std::vector<int> path_;
   std::uint32_t gen_ = 0;
+  // Per-grid tables (rebuilt when a grid with another id() is searched).
+  std::uint64_t grid_id_ = 0;
+  bool grid_ready_ = false;
+  std::vector<Cell> coord_;  // dense index -> cell (no division in the heuristic)
+  std::vector<int> nbr_;  // cell * 4 + Dir -> neighbouring cell (dense index), -1 when off the grid or blocked
+  // Per-search tables of the goal: |dx| per column and |dy| per row (wrap-aware), cells; exact distances on maps
+  // with obstacles (the shared per-thread table; nothing else queries that table during a search).
+  std::vector<int> hx_, hy_;
+  const std::int32_t* dist_ = nullptr;
   // Per-search constants.
   double t_move_ = 1.0, t_turn_ = 1.0, acc_ = 0.5;
   bool timed_ = false;
 };
 
 // ---------------------------------------------------------------------------------------------------------------
+
+inline double SearchEngine::heuristic(int cell, int r, int m) const {
+  const Cell c = coord_[cell];
+  const int dx = hx_[c.i];
+  const int dy = hy_[c.j];
+  if (dx == 0 && dy == 0) return 0.0;  // at the goal (its final stop is already in g)
+  const bool horiz = r == static_cast<int>(Orient::H);
+  const bool turn = (dx != 0 && dy != 0) || (dx != 0 && !horiz) || (dy != 0 && horiz);
+  // Maps with obstacles: exact (breadth-first) distance instead of Manhattan; +inf when unreachable.
+  double cells_to_go = dx + dy;
+  if (dist_) {
+    const std::int32_t d = dist_[cell];
+    cells_to_go = d < 0 ? std::numeric_limits<double>::infinity() : static_cast<double>(d);  // < 0: unreachable
+  }
+  double h = cells_to_go * t_move_ + (turn ? t_turn_ : 0.0);
+  if (timed_) {
+    // Every leg pays an acceleration and a deceleration; a leg under way has paid its acceleration.
+    const int legs = (dx != 0) + (dy != 0);
+    const bool along = m != 0 && ((horiz && dx != 0) || (!horiz && dy != 0));
+    if (along) h += acc_ + 2.0 * acc_ * (legs - 1);
+    else h += (m != 0 ? acc_ : 0.0) + 2.0 * acc_ * legs;
+  }
+  return h;
+}
 
 template <class P>
 void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec& spec, const P& policy,
@@ -105,6 +151,10 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   const int buckets = timed_ ? std::max(1, static_cast<int>(std::ceil(spec.horizon / spec.wait_step))) + 1 : 1;
   const int motions = timed_ ? 3 : 1;
   prepare(static_cast<std::size_t>(cells) * 2 * motions * buckets);
+  prepare_grid(grid);
+  prepare_goal(grid, spec.goal);
+  State* const st = st_.get();
+  const int* const nbr = nbr_.data();
   const std::uint32_t seen = 2 * gen_, closed = 2 * gen_ + 1;
   const double inv_bucket = timed_ ? 1.0 / spec.wait_step : 0.0;
   // Dense id = ((bucket * motions + m) * cells + cell) * 2 + r.
@@ -119,24 +169,17 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   const int start_cell = grid.index(spec.start.cell);
   const int goal_cell = grid.index(spec.goal);
   const int s0 = make_id(start_cell, static_cast<int>(spec.start.r), 0, 0);
-  stamp_[s0] = seen;
-  g_[s0] = 0.0;
-  t_[s0] = 0.0f;
-  parent_[s0] = -1;
-  dec_[s0] = static_cast<std::uint8_t>(Decision::Wait);
-  heap_.push_back({heuristic(grid, start_cell, static_cast<int>(spec.start.r), 0, spec.goal), 0.0, s0});
+  st[s0] = {0.0, 0.0f, -1, seen, static_cast<std::uint8_t>(Decision::Wait)};
+  heap_.push_back({heuristic(start_cell, static_cast<int>(spec.start.r), 0), 0.0, s0});
   int found = -1;
   long expanded = 0;
 
   auto relax = [&](int nid, double g, double t, int parent, Decision d, int cell, int r, int m) {
-    if (stamp_[nid] == closed) return;
-    if (stamp_[nid] == seen && g >= g_[nid]) return;
-    stamp_[nid] = seen;
-    g_[nid] = g;
-    t_[nid] = static_cast<float>(t);
-    parent_[nid] = parent;
-    dec_[nid] = static_cast<std::uint8_t>(d);
-    heap_.push_back({g + heuristic(grid, cell, r, m, spec.goal), g, nid});
+    State& n = st[nid];
+    if (n.stamp == closed) return;
+    if (n.stamp == seen && g >= n.g) return;
+    n = {g, static_cast<float>(t), parent, seen, static_cast<std::uint8_t>(d)};
+    heap_.push_back({g + heuristic(cell, r, m), g, nid});
     std::push_heap(heap_.begin(), heap_.end(), cmp);
   };
 
@@ -144,33 +187,31 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     const Node cur = heap_.back();
     heap_.pop_back();
-    if (stamp_[cur.id] == closed || cur.g > g_[cur.id]) continue;
-    stamp_[cur.id] = closed;
-    // Decode the dense id.
+    State& cs = st[cur.id];
+    if (cs.stamp == closed || cur.g > cs.g) continue;
+    cs.stamp = closed;
+    // Decode the dense id; the motion follows from the decision that reached the state (moves E/N: 1, W/S: 2).
     const int r = cur.id & 1;
-    const int rest = cur.id >> 1;
-    const int cell = rest % cells;
-    const int mb = rest / cells;
-    const int m = mb % motions;
+    const int cell = (cur.id >> 1) % cells;
+    const Decision d_in = static_cast<Decision>(cs.dec);
+    const int m = timed_ && is_move(d_in) ? (d_in == Decision::E || d_in == Decision::N ? 1 : 2) : 0;
     if (cell == goal_cell) {
       found = cur.id;
       break;
     }
     if (spec.max_expansions >= 0 && expanded >= spec.max_expansions) break;
     ++expanded;
-    const double t = t_[cur.id];
-    const Decision d_in = static_cast<Decision>(dec_[cur.id]);
+    const double t = cs.t;
     const double stop = m != 0 ? acc_ : 0.0;  // deceleration owed before anything but continuing the leg
-    const Cell here = grid.cell(cell);
+    if constexpr (requires { policy.expand(cell, t); }) policy.expand(cell, t);
     const Orient orient = static_cast<Orient>(r);
     // Moves along the current axis.
     const Decision moves[2] = {orient == Orient::H ? Decision::E : Decision::N,
                                orient == Orient::H ? Decision::W : Decision::S};
     for (int k = 0; k < 2; ++k) {
       const Decision d = moves[k];
-      Cell nc;
-      if (!grid.neighbor(here, move_dir(d), nc)) continue;
-      const int to = grid.index(nc);
+      const int to = nbr[cell * 4 + static_cast<int>(move_dir(d))];
+      if (to < 0) continue;
       if (!policy.admit(cell, to, d)) continue;
       const int nm = k + 1;
       double dt = t_move_;
@@ -203,12 +244,12 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   out.expanded = expanded;
   if (found < 0) return;
   out.found = true;
-  out.cost = g_[found];
+  out.cost = st[found].g;
   path_.clear();
-  for (int id = found; parent_[id] >= 0; id = parent_[id]) path_.push_back(id);
+  for (int id = found; st[id].parent >= 0; id = st[id].parent) path_.push_back(id);
   std::reverse(path_.begin(), path_.end());
   for (int id : path_) {
-    const Decision d = static_cast<Decision>(dec_[id]);
+    const Decision d = static_cast<Decision>(st[id].dec);
     if (d == Decision::Wait) {
       // Merge consecutive waits into one.
       if (!out.decisions.empty() && out.decisions.back() == Decision::Wait) {

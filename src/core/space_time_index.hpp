@@ -1,6 +1,7 @@
 #pragma once
 /// \file Per-cell space-time index of published trajectories: cell -> intervals with vehicle and decision,
 /// so a conflict query costs the entries of one cell rather than a scan over all vehicles.
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -32,6 +33,8 @@ class SpaceTimeIndex {
  private:
   std::vector<std::vector<StayInterval>> cells_;
   std::vector<std::vector<int>> touched_;  // per vehicle: cells holding its entries
+  std::vector<std::uint64_t> mark_;        // per cell: serial of the last publish that listed it in touched_
+  std::uint64_t serial_ = 0;               // publishes so far
 };
 
 }  // namespace hw

@@ -1,10 +1,12 @@
-// Microbenchmarks of one plan() call per planner on a 50x50 torus with 624 other vehicles whose trajectories are
-// published on the hub (their current cells reserved and occupied). Reports the median and p99 of single calls.
+// Microbenchmarks of one plan() call per planner on a 50x50 torus with 624 other vehicles (and on a 160x160 torus
+// with 6399) whose trajectories are published on the hub (their current cells reserved and occupied). Reports the
+// median and p99 of single calls in thread CPU time (robust on a shared machine) and the mean nodes expanded.
 // Not part of ctest: build/tests/plan_bench [--benchmark_filter=aha]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -15,19 +17,24 @@
 namespace hw {
 namespace {
 
-constexpr int kSize = 50;
-constexpr int kVehicles = 625;
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
 
 struct Fleet {
-  Grid grid{kSize, true};
-  Hub hub{grid, kVehicles};
+  int size_;
+  int vehicles_;
+  Grid grid;
+  Hub hub;
   std::vector<PlanRequest> requests;  // for the last vehicle
-  Fleet() {
+  Fleet(int size, int vehicles) : size_(size), vehicles_(vehicles), grid(size, true), hub(grid, vehicles) {
     Rng rng(42);
     std::vector<int> cells(grid.cells());
     for (int c = 0; c < grid.cells(); ++c) cells[c] = c;
-    for (int k = 0; k < kVehicles; ++k) std::swap(cells[k], cells[k + rng.below(cells.size() - k)]);
-    std::vector<int> occupant(kVehicles);
+    for (int k = 0; k < vehicles_; ++k) std::swap(cells[k], cells[k + rng.below(cells.size() - k)]);
+    std::vector<int> occupant(vehicles_);
     struct Free {
       bool admit(int, int, Decision) const { return true; }
       double penalty(const StepQuery&) const { return 0.0; }
@@ -35,7 +42,7 @@ struct Fleet {
     SearchEngine engine;
     SearchResult sr;
     const Limits lim;
-    for (int v = 0; v + 1 < kVehicles; ++v) {
+    for (int v = 0; v + 1 < vehicles_; ++v) {
       const DiscreteState s{grid.cell(cells[v]), rng.below(2) ? Orient::V : Orient::H};
       Cell goal = grid.cell(static_cast<int>(rng.below(grid.cells())));
       SearchSpec spec;
@@ -47,12 +54,12 @@ struct Fleet {
       hub.request(v, std::span<const int>(&cells[v], 1));
       occupant[v] = cells[v];
     }
-    occupant[kVehicles - 1] = cells[kVehicles - 1];
+    occupant[vehicles_ - 1] = cells[vehicles_ - 1];
     hub.set_occupants(occupant);
     for (int k = 0; k < 256; ++k) {
       PlanRequest r;
-      r.vehicle = kVehicles - 1;
-      r.start = {grid.cell(cells[kVehicles - 1]), rng.below(2) ? Orient::V : Orient::H};
+      r.vehicle = vehicles_ - 1;
+      r.start = {grid.cell(cells[vehicles_ - 1]), rng.below(2) ? Orient::V : Orient::H};
       do r.goal = grid.cell(static_cast<int>(rng.below(grid.cells())));
       while (r.goal == r.start.cell);
       requests.push_back(r);
@@ -60,15 +67,17 @@ struct Fleet {
   }
 };
 
-const Fleet& fleet() {
-  static const Fleet f;
-  return f;
+const Fleet& fleet(int size, int vehicles) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Fleet>> fleets;
+  auto& f = fleets[{size, vehicles}];
+  if (!f) f = std::make_unique<Fleet>(size, vehicles);
+  return *f;
 }
 
-void plan_once(benchmark::State& state, const char* name) {
-  const Fleet& f = fleet();
+void plan_once(benchmark::State& state, const char* name, int size, int vehicles) {
+  const Fleet& f = fleet(size, vehicles);
   Scenario sc;
-  sc.grid_size = kSize;
+  sc.grid_size = size;
   sc.planner.name = name;
   PlannerOptions opt;
   std::unique_ptr<Planner> planner = make_planner(sc, opt);
@@ -78,12 +87,12 @@ void plan_once(benchmark::State& state, const char* name) {
   long expanded = 0;
   for (auto _ : state) {
     const PlanRequest& r = f.requests[k++ % f.requests.size()];
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_us();
     PlanResult res = planner->plan(r, f.hub);
-    const auto t1 = std::chrono::steady_clock::now();
+    const double t1 = thread_cpu_us();
     benchmark::DoNotOptimize(res);
     expanded += res.expanded;
-    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    us.push_back(t1 - t0);
   }
   std::sort(us.begin(), us.end());
   if (!us.empty()) {
@@ -97,9 +106,16 @@ void plan_once(benchmark::State& state, const char* name) {
 }  // namespace hw
 
 using hw::plan_once;
-BENCHMARK_CAPTURE(plan_once, astar, "astar")->MinTime(1.0);
-BENCHMARK_CAPTURE(plan_once, myopic, "myopic")->MinTime(1.0);
-BENCHMARK_CAPTURE(plan_once, rba, "rba")->MinTime(1.0);
-BENCHMARK_CAPTURE(plan_once, fha, "fha")->MinTime(1.0);
-BENCHMARK_CAPTURE(plan_once, aha, "aha")->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, astar, "astar", 50, 625)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, myopic, "myopic", 50, 625)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, rba, "rba", 50, 625)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, fha, "fha", 50, 625)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, aha, "aha", 50, 625)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, whca, "whca", 50, 625)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, astar_160, "astar", 160, 6400)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, myopic_160, "myopic", 160, 6400)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, rba_160, "rba", 160, 6400)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, fha_160, "fha", 160, 6400)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, aha_160, "aha", 160, 6400)->MinTime(1.0);
+BENCHMARK_CAPTURE(plan_once, whca_160, "whca", 160, 6400)->MinTime(1.0);
 BENCHMARK_MAIN();

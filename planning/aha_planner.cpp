@@ -1,6 +1,8 @@
 #include "planning/aha_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 
 #include "planning/encounter.hpp"
 #include "planning/plan_builder.hpp"
@@ -23,65 +25,71 @@ inline double encounter_price(const AhaParams& p, Decision d, Decision d_in, Dec
                                       : p.delta_0;
 }
 
+/// Sum over the other vehicles of their worst encounter price, as in aha_encounter_cost, over the stays [b, e).
+template <class It>
+double encounter_sum(const AhaParams& p, It b, It e, Decision d, Decision d_in, double lo, double hi) {
+  int last = -1;  // stays of one vehicle in a cell are consecutive: count each vehicle once (its worst)
+  double worst = 0.0;
+  double sum = 0.0;
+  for (; b != e; ++b) {
+    if (b->a_out < lo || b->a_in > hi) continue;
+    const double c = encounter_price(p, d, d_in, b->d);
+    if (b->vehicle != last) {
+      sum += worst;
+      worst = 0.0;
+      last = b->vehicle;
+    }
+    worst = std::max(worst, c);
+  }
+  return sum + worst;
+}
+
 struct Encounters {
   const Hub& hub;
   const AhaParams& p;
   int self;
   double now;
   double scale;
-  AhaPlanner::Scratch* scratch;  // the stays of the state being expanded that end late enough to matter
+  AhaPlanner::Scratch* scratch;  // this plan's relevant stays per cell, filled on first use
   bool admit(int, int, Decision) const { return true; }
-  // Every step of an expanded state is priced against the same cell from the same time on: keep the other
-  // vehicles' stays there that do not end before that time (less the tolerance), in index order.
-  void expand(int cell, double t) const {
-    scratch->cell = cell;
-    scratch->t_from = t;
-    scratch->near.clear();
-    if (scale <= 0.0 || t > p.horizon) return;
-    const double lo = (now + t) - p.time_tol;
-    const double hub_now = hub.now();
-    for (const StayInterval& s : hub.index().stays(cell)) {
-      if (s.vehicle == self) continue;
-      double a_in = s.t_in, a_out = s.t_out;
-      if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after arriving
-        a_in = std::max(a_in, hub_now);
-        a_out = a_in + p.final_hold;
+  // The other vehicles' stays in `cell` (index order) that can overlap some query of this plan: every query
+  // window lies in [lo_min, hi_max], so the stays left out fail aha_encounter_cost's overlap test anyway.
+  std::span<const AhaPlanner::NearStay> near(int cell) const {
+    AhaPlanner::Scratch& sc = *scratch;
+    if (sc.cell_gen[cell] != sc.gen) {
+      sc.cell_gen[cell] = sc.gen;
+      sc.first[cell] = static_cast<std::uint32_t>(sc.stays.size());
+      const double hub_now = hub.now();
+      for (const StayInterval& s : hub.index().stays(cell)) {
+        if (s.vehicle == self) continue;
+        double a_in = s.t_in, a_out = s.t_out;
+        if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after arriving
+          a_in = std::max(a_in, hub_now);
+          a_out = a_in + p.final_hold;
+        }
+        if (a_out < sc.lo_min || a_in > sc.hi_max) continue;
+        sc.stays.push_back({a_in, a_out, s.vehicle, s.d});
       }
-      if (a_out < lo) continue;
-      scratch->near.push_back({a_in, s.vehicle, s.d});
+      sc.count[cell] = static_cast<std::uint32_t>(sc.stays.size()) - sc.first[cell];
     }
+    return {sc.stays.data() + sc.first[cell], sc.count[cell]};
   }
   // The layer (from, t_from, d): this vehicle stays in `from` until t_next, as a published trajectory would.
   double penalty(const StepQuery& q) const {
     double c = congestion_cost(hub, q.to, q.d);
     if (scale > 0.0 && q.t_from <= p.horizon) {
-      if (q.from != scratch->cell || q.t_from != scratch->t_from) {
-        c += scale * aha_encounter_cost(hub, p, self, q.from, q.d, q.d_in, now + q.t_from, now + q.t_next);
-      } else {
-        // Same sum as aha_encounter_cost over the kept stays (the others fail its `a_out < lo` test).
-        const double hi = (now + q.t_next) + p.time_tol;
-        int last = -1;
-        double worst = 0.0;
-        double sum = 0.0;
-        for (const AhaPlanner::NearStay& s : scratch->near) {
-          if (s.a_in > hi) continue;
-          const double e = encounter_price(p, q.d, q.d_in, s.d);
-          if (s.vehicle != last) {
-            sum += worst;
-            worst = 0.0;
-            last = s.vehicle;
-          }
-          worst = std::max(worst, e);
-        }
-        c += scale * (sum + worst);
-      }
+      const auto st = near(q.from);
+      c += scale * encounter_sum(p, st.begin(), st.end(), q.d, q.d_in, (now + q.t_from) - p.time_tol,
+                                 (now + q.t_next) + p.time_tol);
     }
     return c;
   }
   // Resting in the goal after arriving (until the next mission's plan, assumed final_hold).
   double final_stay(int cell, Decision d_in, double t) const {
     if (scale <= 0.0 || t > p.horizon) return 0.0;
-    return scale * aha_encounter_cost(hub, p, self, cell, Decision::Wait, d_in, now + t, now + t + p.final_hold);
+    const auto st = near(cell);
+    return scale * encounter_sum(p, st.begin(), st.end(), Decision::Wait, d_in, (now + t) - p.time_tol,
+                                 (now + t + p.final_hold) + p.time_tol);
   }
 };
 
@@ -122,6 +130,25 @@ PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   spec.wait_step = p_.wait_step;
   spec.horizon = p_.horizon;
   spec.max_expansions = p_.max_expansions;
+  // Query windows of this plan: from (now + t) - tol with t >= 0 up to (now + t_next) + tol with t <= horizon and
+  // t_next - t at most the longest step (or final_hold for the final rest); one second of slack for rounding.
+  const Limits& lim = req.limits;
+  const double acc = accel_overhead(lim);
+  const double longest = std::max({1.0 / lim.v_max + 2.0 * acc, acc + turn_time(lim), acc + p_.wait_step, p_.final_hold});
+  scratch_.lo_min = req.now - p_.time_tol - 1.0;
+  scratch_.hi_max = req.now + p_.horizon + longest + p_.time_tol + 1.0;
+  const int cells = hub.grid().cells();
+  if (static_cast<int>(scratch_.cell_gen.size()) != cells) {
+    scratch_.cell_gen.assign(cells, 0);
+    scratch_.first.assign(cells, 0);
+    scratch_.count.assign(cells, 0);
+    scratch_.gen = 0;
+  }
+  if (++scratch_.gen == 0) {  // wrapped: forget every cell
+    std::fill(scratch_.cell_gen.begin(), scratch_.cell_gen.end(), 0);
+    scratch_.gen = 1;
+  }
+  scratch_.stays.clear();
   engine_.search(hub.grid(), req.limits, spec, Encounters{hub, p_, req.vehicle, req.now, req.cost_scale, &scratch_}, result_);
   return to_plan_result(hub.grid(), req, result_);
 }

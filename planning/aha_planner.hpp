@@ -1,6 +1,7 @@
 #pragma once
 /// \file The Adaptive Highways Algorithm (paper Eq. 6): a time-augmented A* that prices predicted encounters
 /// with the other vehicles' published trajectories by type, using the hub's per-cell space-time index.
+#include <cstdint>
 #include <vector>
 
 #include "planning/search_engine.hpp"
@@ -31,17 +32,22 @@ class AhaPlanner final : public Planner {
   /// Fastest path with encounter costs, waits allowed within the horizon.
   PlanResult plan(const PlanRequest& request, const Hub& hub) override;
 
-  /// Another vehicle's stay in the cell being expanded: start (s, absolute), owner and decision.
+  /// Another vehicle's stay in a cell as AHA prices it (absolute times; a final rest held for final_hold).
   struct NearStay {
-    double a_in;  ///< start of the stay (final rests: not before now), s
-    int vehicle;  ///< owner
-    Decision d;   ///< its decision in the cell
+    double a_in;   ///< start of the stay, s
+    double a_out;  ///< end of the stay, s
+    int vehicle;   ///< owner
+    Decision d;    ///< its decision in the cell
   };
-  /// Per-expansion buffer of the search's cost policy.
+  /// Per-plan cache of the stays that can matter to this plan, per cell (filled when a cell is first priced).
   struct Scratch {
-    int cell = -1;               ///< cell of the state being expanded (dense index)
-    double t_from = 0.0;         ///< its time relative to the start of the search, s
-    std::vector<NearStay> near;  ///< stays there that end late enough to overlap a step from t_from
+    std::uint32_t gen = 0;              ///< plan() call counter; a cell's span is valid when cell_gen == gen
+    std::vector<std::uint32_t> cell_gen;  ///< per cell: gen of its span
+    std::vector<std::uint32_t> first;     ///< per cell: first entry in `stays`
+    std::vector<std::uint32_t> count;     ///< per cell: number of entries
+    std::vector<NearStay> stays;          ///< the spans, back to back
+    double lo_min = 0.0;                  ///< earliest start of a query window of this plan, s
+    double hi_max = 0.0;                  ///< latest end of a query window of this plan, s
   };
 
  private:

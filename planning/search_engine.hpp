@@ -60,7 +60,6 @@ double grid_heuristic(const Grid& grid, const Limits& lim, DiscreteState s, Cell
 ///   double penalty(const StepQuery& q) const;         // extra cost >= 0, s
 /// and optionally
 ///   double final_stay(int cell, Decision d_in, double t) const;  // extra cost of resting in the goal from t, s
-///   void expand(int cell, double t) const;  // called once per expanded state (cell, time) before its steps
 class SearchEngine {
  public:
   /// Runs one search; the result's vectors are reused (pass the same object every time).
@@ -203,7 +202,6 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
     ++expanded;
     const double t = cs.t;
     const double stop = m != 0 ? acc_ : 0.0;  // deceleration owed before anything but continuing the leg
-    if constexpr (requires { policy.expand(cell, t); }) policy.expand(cell, t);
     const Orient orient = static_cast<Orient>(r);
     // Moves along the current axis.
     const Decision moves[2] = {orient == Orient::H ? Decision::E : Decision::N,

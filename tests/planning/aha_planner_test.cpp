@@ -6,6 +6,8 @@
 #include <algorithm>
 
 #include "planning/encounter.hpp"
+#include "planning/plan_builder.hpp"
+#include "src/core/rng.hpp"
 
 namespace hw {
 namespace {
@@ -29,6 +31,26 @@ PlanRequest request(int v, DiscreteState s, Cell goal) {
   r.goal = goal;
   return r;
 }
+
+// AHA's cost policy written the direct way: every step priced by aha_encounter_cost over the cell's whole list.
+struct DirectEncounters {
+  const Hub& hub;
+  const AhaParams& p;
+  int self;
+  double now;
+  double scale;
+  bool admit(int, int, Decision) const { return true; }
+  double penalty(const StepQuery& q) const {
+    double c = congestion_cost(hub, q.to, q.d);
+    if (scale > 0.0 && q.t_from <= p.horizon)
+      c += scale * aha_encounter_cost(hub, p, self, q.from, q.d, q.d_in, now + q.t_from, now + q.t_next);
+    return c;
+  }
+  double final_stay(int cell, Decision d_in, double t) const {
+    if (scale <= 0.0 || t > p.horizon) return 0.0;
+    return scale * aha_encounter_cost(hub, p, self, cell, Decision::Wait, d_in, now + t, now + t + p.final_hold);
+  }
+};
 
 }  // namespace
 
@@ -115,6 +137,70 @@ TEST(AhaPlanner, IgnoresItsOwnTrajectoryAndStaysBeyondTheHorizon) {
   EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::E, Decision::E, 4.0, 5.0), 0.0);
   EXPECT_GT(aha_encounter_cost(hub, p, 1, g.index({8, 8}), Decision::E, Decision::E, 4.0, 5.0), 0.0);
   EXPECT_EQ(aha_encounter_cost(hub, p, 1, g.index({8, 8}), Decision::E, Decision::E, 40.0, 41.0), 0.0);
+}
+
+// The planner prices stays from a per-plan cache of each cell's relevant stays; its plans must be exactly those of
+// the direct pricing (same decisions, waits and cost, bit for bit) on a crowded torus with trajectories published
+// over the past and future few seconds, final rests and odd parameters (sums that depend on their order).
+TEST(AhaPlanner, CachedStaysPlanExactlyLikeTheDirectPricing) {
+  const Grid g(16, true);
+  const int n = 64;
+  Hub hub(g, n);
+  Rng rng(11);
+  const Limits lim;
+  SearchEngine plain;
+  SearchResult sr;
+  struct Free {
+    bool admit(int, int, Decision) const { return true; }
+    double penalty(const StepQuery&) const { return 0.0; }
+  };
+  for (int v = 1; v < n; ++v) {
+    const DiscreteState s{g.cell(static_cast<int>(rng.below(g.cells()))), rng.below(2) ? Orient::V : Orient::H};
+    SearchSpec spec;
+    spec.start = s;
+    spec.goal = g.cell(static_cast<int>(rng.below(g.cells())));
+    plain.search(g, lim, spec, Free{}, sr);
+    hub.publish(v, make_trajectory(g, s, 8.0 * rng.uniform() - 4.0, sr.decisions, sr.waits, lim));
+  }
+  AhaParams p;
+  p.delta_h = 7.3;
+  p.delta_s = 3.7;
+  p.delta_0 = 0.3;
+  p.time_tol = 0.7;
+  p.horizon = 12.0;
+  AhaPlanner aha(p);
+  SearchEngine direct;
+  int differing_costs = 0;  // the encounter costs must matter, or the comparison proves nothing
+  for (int k = 0; k < 150; ++k) {
+    PlanRequest r = request(0, {g.cell(static_cast<int>(rng.below(g.cells()))), rng.below(2) ? Orient::V : Orient::H},
+                            g.cell(static_cast<int>(rng.below(g.cells()))));
+    r.now = 3.0 * rng.uniform();
+    r.cost_scale = k % 5 == 0 ? 0.5 : 1.0;
+    hub.set_now(r.now);
+    const PlanResult got = aha.plan(r, hub);
+    SearchSpec spec;
+    spec.start = r.start;
+    spec.goal = r.goal;
+    spec.timed = true;
+    spec.wait_step = p.wait_step;
+    spec.horizon = p.horizon;
+    spec.max_expansions = p.max_expansions;
+    direct.search(g, r.limits, spec, DirectEncounters{hub, p, r.vehicle, r.now, r.cost_scale}, sr);
+    ASSERT_EQ(got.found, sr.found) << k;
+    const PlanResult want = to_plan_result(g, r, sr);
+    ASSERT_EQ(got.trajectory.steps.size(), want.trajectory.steps.size()) << k;
+    for (std::size_t i = 0; i < want.trajectory.steps.size(); ++i) {
+      EXPECT_EQ(got.trajectory.steps[i].s, want.trajectory.steps[i].s) << k << " step " << i;
+      EXPECT_EQ(got.trajectory.steps[i].d, want.trajectory.steps[i].d) << k << " step " << i;
+      EXPECT_EQ(got.trajectory.steps[i].t, want.trajectory.steps[i].t) << k << " step " << i;
+    }
+    EXPECT_EQ(got.expanded, sr.expanded) << k;
+    SearchSpec free_spec = spec;
+    SearchResult fr;
+    plain.search(g, r.limits, free_spec, Free{}, fr);
+    differing_costs += fr.cost != sr.cost;
+  }
+  EXPECT_GT(differing_costs, 30);
 }
 
 }  // namespace hw

@@ -165,6 +165,7 @@ TEST(AhaPlanner, CachedStaysPlanExactlyLikeTheDirectPricing) {
   AhaParams p;
   p.delta_h = 7.3;
   p.delta_s = 3.7;
+  p.delta_block = 5.1;
   p.delta_0 = 0.3;
   p.time_tol = 0.7;
   p.horizon = 12.0;

@@ -25,6 +25,7 @@ duration: 300
   EXPECT_GT(s.missions_completed, 0);  // the fleet did move
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, DenseFleet, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(Seeds, DenseFleet, ::testing::Values(1, 2, 3),
+                         [](const auto& info) { return "seed_" + std::to_string(info.param); });
 
 }  // namespace hw

@@ -48,15 +48,17 @@ duration: 100
 }
 
 TEST(StallDetector, GroupsStalledNeighboursIntoOneEventAndALoneVehicleIntoAnother) {
-  // Three vehicles with targets: 0 and 1 side by side, 2 far away. After one step none has left its cell, so
-  // with the clock moved past stall_after every one of them is stalled.
+  // Four vehicles with targets: a row 0 - 2 - 1 at (4, 4), (5, 4), (6, 4) (vehicle 1 reaches vehicle 0 only
+  // through vehicle 2, which has the higher index), and vehicle 3 far away. After one step none has left its cell,
+  // so with the clock moved past stall_after every one of them is stalled.
   auto sim = test::sim_from_yaml(R"(
 grid: {size: 20}
 dynamics: ideal
 vehicles:
   list:
-    - {start: [4, 4], targets: [[10, 4]]}
-    - {start: [5, 4], targets: [[10, 8]]}
+    - {start: [4, 4], targets: [[4, 10]]}
+    - {start: [6, 4], targets: [[10, 8]]}
+    - {start: [5, 4], targets: [[5, 12]]}
     - {start: [15, 15], targets: [[1, 15]]}
 monitor: {stall_after: 5}
 duration: 10
@@ -68,17 +70,25 @@ duration: 10
   ASSERT_EQ(w.stalls.size(), 2u);
   auto first = w.stalls[0].vehicles;
   std::sort(first.begin(), first.end());
-  EXPECT_EQ(first, (std::vector<int>{0, 1}));
-  EXPECT_EQ(w.stalls[1].vehicles, (std::vector<int>{2}));
+  EXPECT_EQ(first, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(w.stalls[0].open, 3);
+  EXPECT_EQ(w.stalls[1].vehicles, (std::vector<int>{3}));
   EXPECT_EQ(w.stalls[0].detected_s, 6.0);
-  // Vehicle 1 gets closer to its target: its event stays open while vehicle 0 is still stalled.
+  // Vehicle 1 gets closer to its target: it leaves the event, which stays open while the others are stalled.
   w.states[1].x += 1.0;
   w.time = 7.0;
   update_stalls(sim->model(), w);
-  EXPECT_EQ(w.stalls[0].open, 1);
-  EXPECT_LT(w.stalls[0].cleared_s, 0.0);
-  // Progress made just now does not count as stalled before stall_after has passed again.
   EXPECT_EQ(w.vehicles[1].stall_event, -1);
+  EXPECT_EQ(w.stalls[0].open, 2);
+  EXPECT_LT(w.stalls[0].cleared_s, 0.0);
+  // Back beside vehicle 2 and stalled again: it rejoins the open event of its stalled neighbour.
+  w.states[1].x -= 1.0;
+  w.time = 12.5;
+  update_stalls(sim->model(), w);
+  EXPECT_EQ(w.stalls.size(), 2u);
+  EXPECT_EQ(w.vehicles[1].stall_event, 0);
+  EXPECT_EQ(w.stalls[0].open, 3);
+  EXPECT_EQ(w.stalls[0].vehicles.size(), 3u);  // listed once
 }
 
 }  // namespace hw

@@ -52,7 +52,8 @@ void process_due_requests(WorldState& w) {
     if (w.pending[k].due_round <= w.round) {
       w.hub.request(w.pending[k].vehicle, w.pending[k].cells);
     } else {
-      w.pending[keep++] = std::move(w.pending[k]);
+      if (keep != k) w.pending[keep] = std::move(w.pending[k]);  // (a self-move would empty the cells)
+      ++keep;
     }
   }
   w.pending.resize(keep);

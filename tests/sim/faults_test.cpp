@@ -120,7 +120,8 @@ TEST_P(RigidFleetUnderFaults, NoContactsAndNoViolationsWithBox2D) {
   EXPECT_GT(s.missions_completed, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Densities, RigidFleetUnderFaults, ::testing::Values(100, 200));
+INSTANTIATE_TEST_SUITE_P(Densities, RigidFleetUnderFaults, ::testing::Values(100, 200),
+                         [](const auto& info) { return std::to_string(info.param) + "_vehicles"; });
 
 }  // namespace hw
 
@@ -146,6 +147,28 @@ TEST(FaultModel, FailingAFailedVehicleChangesNothing) {
   EXPECT_EQ(w.vehicles[1].inactive_until, 5.0);
   EXPECT_EQ(w.vehicles[1].failures, 1);
   EXPECT_EQ(w.faults_injected, 1);
+}
+
+TEST(FaultModel, TheLateHubAnswersARequestExactlyWhenItIsDue) {
+  auto sim = lossy_fleet("{hub_delay_rounds: 2}");
+  WorldState w = sim->world();
+  const Grid& g = sim->grid();
+  // A free cell.
+  int cell = -1;
+  for (int c = 0; c < g.cells() && cell < 0; ++c)
+    if (w.hub.owner(c) < 0) cell = c;
+  ASSERT_GE(cell, 0);
+  w.round = 5;
+  send_request(sim->model(), w, 0, std::span<const int>(&cell, 1));
+  EXPECT_FALSE(w.hub.holds(0, cell));
+  ASSERT_EQ(w.pending.size(), 1u);
+  w.round = 6;
+  process_due_requests(w);
+  EXPECT_FALSE(w.hub.holds(0, cell));
+  w.round = 7;
+  process_due_requests(w);
+  EXPECT_TRUE(w.hub.holds(0, cell));
+  EXPECT_TRUE(w.pending.empty());
 }
 
 TEST(FaultModel, WithoutAHubDelayARequestIsGrantedAtOnce) {

@@ -113,8 +113,8 @@ void Simulator::step() {
   advance_executors(model_, w_, before_);
   const std::string first = monitor_.check(w_.hub, w_.states, w_.time, w_.safety);
   w_.safety.vehicle_contacts = dyn_->vehicle_contacts();
-  sample_timeline();
   w_.safety.obstacle_contacts = dyn_->obstacle_contacts();
+  sample_timeline();  // after every count of this step is in
   if (strict_ && (!first.empty() || w_.safety.vehicle_contacts > 0 || w_.safety.obstacle_contacts > 0)) {
     throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"
                                     : first);

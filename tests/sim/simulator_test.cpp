@@ -1,6 +1,8 @@
 // The simulator's loop: hub rounds every hub period, the timeline's sampling period, the progress callback.
 #include <gtest/gtest.h>
 
+#include "physics/ideal_dynamics.hpp"
+#include "planning/planner_factory.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
 namespace hw {
@@ -16,7 +18,44 @@ seed: 5
 duration: 10
 )";
 
+/// Ideal dynamics that report one vehicle-obstacle contact from physics step `from` on (a stand-in for a Box2D
+/// touch, which the hub's design otherwise prevents).
+class ContactFromStep final : public Dynamics {
+ public:
+  ContactFromStep(const DynamicsDef& def, long from) : ideal_(def), from_(from) {}
+  std::string_view name() const override { return "contact_from_step"; }
+  void reset(std::span<const VehicleState> initial) override { ideal_.reset(initial); }
+  void step(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states) override {
+    ideal_.step(goals, dt, states);
+    ++steps_;
+  }
+  long obstacle_contacts() const override { return steps_ >= from_ ? 1 : 0; }
+
+ private:
+  IdealDynamics ideal_;
+  long from_;
+  long steps_ = 0;
+};
+
 }  // namespace
+
+TEST(Simulator, TheTimelineCountsAContactOfTheSampledStep) {
+  const Scenario sc = parse_scenario(kFleet, "<test>");
+  PlannerOptions opt;
+  auto planner = make_planner(sc, opt);
+  DynamicsDef def;
+  def.grid = sc.make_grid();
+  def.limits = sc.limits;
+  def.footprint = sc.footprint;
+  def.dt = sc.dt;
+  Simulator sim(sc, std::move(planner), opt, std::make_unique<ContactFromStep>(def, 200));  // from t = 2 s
+  sim.run_until(4.0);
+  const auto& tl = sim.world().timeline;
+  ASSERT_EQ(tl.size(), 2u);
+  EXPECT_EQ(tl[0].violations, 1) << "the sample at t = 2 s must count the contact that began in that step";
+  EXPECT_EQ(tl[1].violations, 1);
+  EXPECT_EQ(sim.summary().safety.obstacle_contacts, 1);
+}
 
 TEST(Simulator, HoldsAHubRoundEveryHubPeriod) {
   auto sim = test::sim_from_yaml(kFleet);

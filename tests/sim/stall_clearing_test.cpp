@@ -15,6 +15,8 @@ TEST_P(StallClearing, AhaClearsEveryStalledGroupOnTheDefaultScenario) {
                                                     {"seed", std::to_string(GetParam())}});
   auto sim = make_simulator(sc);
   sim->run_until(sc.duration);
+  // The fleet must stall at all, or the check below passes vacuously.
+  ASSERT_FALSE(sim->world().stalls.empty()) << "no stall was reported on seed " << GetParam();
   const double limit = 2.0 * sc.monitor.stall_after;  // a group must clear within this long of being reported, s
   for (const StallEvent& e : sim->world().stalls) {
     const double end = e.cleared_s < 0 ? sim->world().time : e.cleared_s;
@@ -23,6 +25,7 @@ TEST_P(StallClearing, AhaClearsEveryStalledGroupOnTheDefaultScenario) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, StallClearing, ::testing::Values(1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(Seeds, StallClearing, ::testing::Values(1, 2, 3),
+                         [](const auto& info) { return "seed_" + std::to_string(info.param); });
 
 }  // namespace hw

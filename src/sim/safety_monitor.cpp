@@ -31,6 +31,17 @@ SafetyMonitor::SafetyMonitor(const Grid& grid, const Footprint& fp, const Limits
 
 std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>& states, double time,
                                  SafetyCounts& counts) {
+  return check_impl([&hub](int v) { return hub.reserved(v); }, hub.version(), states, time, counts);
+}
+
+std::string SafetyMonitor::check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
+                                       const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
+  return check_impl([&lists](int v) { return std::span<const int>(lists[v]); }, version, states, time, counts);
+}
+
+template <class Reserved>
+std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t version,
+                                      const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
   std::string first;
   auto note = [&](const std::string& s) {
     if (first.empty()) first = s;
@@ -38,14 +49,14 @@ std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>
   const int n = static_cast<int>(states.size());
   // I1: reserved sets disjoint. The lists change only when the hub's version does: rebuild the cell -> vehicle
   // map then, and count the conflicts found at every step they persist.
-  const bool rebuilt = hub.version() != hub_version_;
+  const bool rebuilt = version != hub_version_;
   if (rebuilt) {
-    hub_version_ = hub.version();
+    hub_version_ = version;
     ++step_;
     overlaps_ = 0;
     overlap_text_.clear();
     for (int v = 0; v < n; ++v) {
-      for (int c : hub.reserved(v)) {
+      for (int c : reserved(v)) {
         if (seen_step_[c] == step_ && seen_[c] != v) {
           ++overlaps_;
           if (overlap_text_.empty()) {
@@ -67,7 +78,7 @@ std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>
     last_ok_.assign(states.size(), 0);
   }
   auto inside = [&](int v, const std::vector<int>& cells) {
-    const auto mine = hub.reserved(v);
+    const auto mine = reserved(v);
     for (int c : cells)
       if (c < 0 || std::find(mine.begin(), mine.end(), c) == mine.end()) return false;
     return true;
@@ -107,7 +118,7 @@ std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>
       ++counts.footprint_outside;
       std::ostringstream os;
       os << "I2 violated at t=" << time << " s: vehicle " << v << " at (" << s.x << ", " << s.y
-         << ") covers cells " << cells_text(*grid_, cells_) << " but holds " << cells_text(*grid_, {hub.reserved(v).begin(), hub.reserved(v).end()});
+         << ") covers cells " << cells_text(*grid_, cells_) << " but holds " << cells_text(*grid_, {reserved(v).begin(), reserved(v).end()});
       note(os.str());
     }
     // I3: the full-braking stop pose is inside own reserved cells.
@@ -122,7 +133,7 @@ std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>
         std::ostringstream os;
         os << "I3 violated at t=" << time << " s: vehicle " << v << " at (" << s.x << ", " << s.y << ") speed " << s.v
            << " would stop over cells " << cells_text(*grid_, cells_) << " but holds "
-           << cells_text(*grid_, {hub.reserved(v).begin(), hub.reserved(v).end()});
+           << cells_text(*grid_, {reserved(v).begin(), reserved(v).end()});
         note(os.str());
       }
     }

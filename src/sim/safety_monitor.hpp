@@ -1,6 +1,8 @@
 #pragma once
 /// \file Independent check of the reservation invariants every physics step:
 /// I1 reserved sets disjoint, I2 footprint inside own reserved cells, I3 can stop inside them.
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,8 +32,17 @@ class SafetyMonitor {
   SafetyMonitor(const Grid& grid, const Footprint& fp, const Limits& lim, int vehicles);
   /// Checks the invariants now; adds to `counts`; returns a description of the first violation ("" if none).
   std::string check(const Hub& hub, const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
+  /// Test seam: the same check against reservation lists given directly (one list of dense cells per vehicle),
+  /// so that a test can hand it states the hub's design prevents (two vehicles holding one cell, I1).
+  /// `version` must change whenever any list changes, as the hub's version() does.
+  std::string check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
+                          const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
 
  private:
+  template <class Reserved>
+  std::string check_impl(const Reserved& reserved, std::uint64_t version, const std::vector<VehicleState>& states,
+                         double time, SafetyCounts& counts);
+
   const Grid* grid_;
   Footprint fp_;
   Limits lim_;

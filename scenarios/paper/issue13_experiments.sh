@@ -14,7 +14,7 @@ nice "$HW" bench --scenario scenarios/paper/table2_bench.yaml --planners aha --d
   --series-grids 20,40,60,80,100 --series-duration 500 --series-warmup 200 --out "$OUT/c8_grid"
 wait
 python3 scenarios/paper/c6_table.py "$OUT/c6/results.csv" > "$OUT/c6/c6_table.md"
-# Not run in this session (CPU): the fixed-grid fleet series of C8,
-#   nice "$HW" bench --scenario scenarios/paper/table2_bench.yaml --planners aha --dynamics ideal --no-table \
-#     --series-grids '' --series-vehicles 500,1000,2000,3500,5000 --series-vehicles-grid 100 \
-#     --series-duration 500 --series-warmup 200 --out "$OUT/c8_fleet"
+# C8 on a fixed 100x100 grid (run here for 500, 1000, 2000; 3500 and 5000 did not fit in the session):
+nice "$HW" bench --scenario scenarios/paper/table2_bench.yaml --planners aha --dynamics ideal --no-table \
+  --series-grids '' --series-vehicles 500,1000,2000 --series-vehicles-grid 100 \
+  --series-duration 500 --series-warmup 200 --out "$OUT/c8_fleet"

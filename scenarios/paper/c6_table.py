@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""C6 table from a finished (or partial) c6_grid sweep: mean ± 95 % CI of avg_speed per (delta_h, delta_s) at each
+"""C6 table from a finished (or partial) c6_sweep sweep: mean ± 95 % CI of avg_speed per (delta_h, delta_s) at each
 t-hat, the optimum, and paired per-seed differences of the optimum against the other cells (statistics.md).
   python3 scenarios/paper/c6_table.py assets/results/c6/results.csv > assets/results/c6/c6_table.md"""
 import csv, math, sys

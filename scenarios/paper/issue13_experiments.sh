@@ -8,7 +8,7 @@ HW=${HW:-build/highways}
 OUT=${OUT:-assets/results}
 mkdir -p "$OUT"
 # C6: (delta_h, delta_s) grid at density 0.25, delta_block = 10, t-hat 0.1 and 2, seeds 11..20 (320 runs).
-nice "$HW" sweep scenarios/paper/c6_grid.yaml --out "$OUT/c6" --jobs 1 --quiet &
+nice "$HW" sweep scenarios/paper/c6_sweep.yaml --out "$OUT/c6" --jobs 1 --quiet &
 # C8 in steady state: CPU per simulated second over [200 s, 500 s] at density 0.25 on grids 20..100.
 nice "$HW" bench --scenario scenarios/paper/table2_bench.yaml --planners aha --dynamics ideal --no-table \
   --series-grids 20,40,60,80,100 --series-duration 500 --series-warmup 200 --out "$OUT/c8_grid"

@@ -10,15 +10,10 @@
 
 #include "src/app/setup.hpp"
 #include "src/core/input_error.hpp"
+#include "src/core/yaml_reader.hpp"
 
 namespace hw {
 namespace {
-
-[[noreturn]] void fail_at(const std::string& file, const YAML::Node& n, const std::string& msg) {
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) throw InputError(file, 0, 0, msg);
-  throw InputError(file, m.line + 1, m.column + 1, msg);
-}
 
 /// YAML text of a node: scalars as written, collections in flow style.
 std::string yaml_text(const YAML::Node& n) {
@@ -39,17 +34,6 @@ void flatten(const YAML::Node& map, const std::string& prefix, std::vector<Overr
   }
 }
 
-double number(const std::string& file, const YAML::Node& n, const std::string& what) {
-  if (!n || !n.IsScalar()) fail_at(file, n, "'" + what + "' must be a number");
-  try {
-    const double v = n.as<double>();
-    if (!std::isfinite(v)) fail_at(file, n, "'" + what + "' must be finite");
-    return v;
-  } catch (const YAML::Exception&) {
-    fail_at(file, n, "'" + what + "' must be a number, got '" + n.Scalar() + "'");
-  }
-}
-
 /// Text of a range value: integers without a decimal point.
 std::string number_text(double v) {
   if (std::abs(v - std::round(v)) < 1e-9 && std::abs(v) < 1e15) return std::to_string(std::llround(v));
@@ -59,26 +43,21 @@ std::string number_text(double v) {
   return s.str();
 }
 
-std::vector<std::string> axis_values(const std::string& file, const std::string& key, const YAML::Node& n) {
+std::vector<std::string> axis_values(const YamlReader& rd, const std::string& key, const YAML::Node& n) {
   std::vector<std::string> out;
   if (n.IsSequence()) {
-    if (n.size() == 0) fail_at(file, n, "sweep key '" + key + "' has no values");
+    if (n.size() == 0) rd.fail(n, "sweep key '" + key + "' has no values");
     for (const auto& v : n) out.push_back(yaml_text(v));
   } else if (n.IsMap()) {
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (k != "from" && k != "to" && k != "step") {
-        fail_at(file, it->first, "unknown key '" + k + "' in range of '" + key + "' (known: from, to, step)");
-      }
-    }
-    if (!n["from"] || !n["to"]) fail_at(file, n, "a range for '" + key + "' needs 'from' and 'to' (and 'step')");
-    const double from = number(file, n["from"], key + ".from");
-    const double to = number(file, n["to"], key + ".to");
-    const double step = n["step"] ? number(file, n["step"], key + ".step") : 1.0;
-    if (!(step > 0)) fail_at(file, n["step"], "'" + key + ".step' must be positive");
-    if (to < from) fail_at(file, n["to"], "'" + key + ".to' is below 'from'");
+    rd.check_keys(n, {"from", "to", "step"}, "range of '" + key + "'");
+    if (!n["from"] || !n["to"]) rd.fail(n, "a range for '" + key + "' needs 'from' and 'to' (and 'step')");
+    const double from = rd.number(n["from"], key + ".from");
+    const double to = rd.number(n["to"], key + ".to");
+    const double step = n["step"] ? rd.number(n["step"], key + ".step") : 1.0;
+    if (!(step > 0)) rd.fail(n["step"], "'" + key + ".step' must be positive");
+    if (to < from) rd.fail(n["to"], "'" + key + ".to' is below 'from'");
     const double count = std::floor((to - from) / step + 1e-9) + 1;
-    if (count > 100000) fail_at(file, n, "range of '" + key + "' has more than 100000 values");
+    if (count > 100000) rd.fail(n, "range of '" + key + "' has more than 100000 values");
     for (long k = 0; k < static_cast<long>(count); ++k) out.push_back(number_text(from + k * step));
   } else {
     out.push_back(yaml_text(n));
@@ -86,12 +65,12 @@ std::vector<std::string> axis_values(const std::string& file, const std::string&
   return out;
 }
 
-std::vector<std::string> string_list(const std::string& file, const YAML::Node& n, const std::string& what) {
+std::vector<std::string> string_list(const YamlReader& rd, const YAML::Node& n, const std::string& what) {
   std::vector<std::string> out;
   if (n.IsScalar()) return {n.Scalar()};
-  if (!n.IsSequence()) fail_at(file, n, "'" + what + "' must be a name or a list of names");
+  if (!n.IsSequence()) rd.fail(n, "'" + what + "' must be a name or a list of names");
   for (const auto& v : n) {
-    if (!v.IsScalar()) fail_at(file, v, "'" + what + "' must be a list of names");
+    if (!v.IsScalar()) rd.fail(v, "'" + what + "' must be a list of names");
     out.push_back(v.Scalar());
   }
   return out;
@@ -105,14 +84,6 @@ std::string read_text(const std::string& path, const std::string& what) {
   std::stringstream buf;
   buf << in.rdbuf();
   return buf.str();
-}
-
-YAML::Node load_yaml(const std::string& text, const std::string& name) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(name, e.mark.line + 1, e.mark.column + 1, "YAML syntax error: " + e.msg);
-  }
 }
 
 std::string resolve(const std::string& file, const std::string& rel) {
@@ -133,60 +104,57 @@ std::string sweep_override_key(const std::string& key) {
 SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
   const YAML::Node root = load_yaml(yaml, name);
   if (!root || !root.IsMap()) throw InputError(name, 1, 1, "a sweep file must be a map with 'base' and 'sweep'");
-  static const std::set<std::string> kKeys = {"base", "by", "include", "set", "sweep", "plot"};
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (!kKeys.count(it->first.Scalar())) {
-      fail_at(name, it->first, "unknown key '" + it->first.Scalar() + "' in the sweep file (known: base, by, include, plot, set, sweep)");
-    }
-  }
+  const YamlReader rd(name);
+  rd.check_keys(root, {"base", "by", "include", "set", "sweep", "plot"}, "the sweep file");
   SweepSpec spec;
   spec.file = name;
   if (!root["base"]) throw InputError(name, 1, 1, "missing required key 'base' (the scenario to sweep)");
-  if (!root["base"].IsScalar()) fail_at(name, root["base"], "'base' must be a file name");
+  if (!root["base"].IsScalar()) rd.fail(root["base"], "'base' must be a file name");
   spec.base = resolve(name, root["base"].Scalar());
   if (const YAML::Node inc = root["include"]) {
-    for (const std::string& f : string_list(name, inc, "include")) {
+    for (const std::string& f : string_list(rd, inc, "include")) {
       const std::vector<Override> ov = fragment_overrides(resolve(name, f));
       spec.fixed.insert(spec.fixed.end(), ov.begin(), ov.end());
     }
   }
   if (const YAML::Node set = root["set"]) {
-    if (!set.IsMap()) fail_at(name, set, "'set' must be a map of scenario keys");
+    if (!set.IsMap()) rd.fail(set, "'set' must be a map of scenario keys");
     flatten(set, "", spec.fixed);
   }
   const YAML::Node sw = root["sweep"];
   if (!sw) throw InputError(name, 1, 1, "missing required key 'sweep' (a map of keys to lists of values)");
-  if (!sw.IsMap() || sw.size() == 0) fail_at(name, sw, "'sweep' must be a non-empty map of keys to lists of values");
+  if (!sw.IsMap() || sw.size() == 0) rd.fail(sw, "'sweep' must be a non-empty map of keys to lists of values");
   for (auto it = sw.begin(); it != sw.end(); ++it) {
     SweepAxis a;
     a.key = it->first.Scalar();
-    a.line = it->first.Mark().line + 1;
-    a.col = it->first.Mark().column + 1;
+    a.line = rd.line(it->first);
+    a.col = rd.col(it->first);
     if (a.key.empty() || a.key.front() == '.' || a.key.back() == '.' || a.key.find("..") != std::string::npos) {
-      fail_at(name, it->first, "bad sweep key '" + a.key + "'");
+      rd.fail(it->first, "bad sweep key '" + a.key + "'");
     }
     for (const auto& b : spec.axes) {
-      if (sweep_override_key(b.key) == sweep_override_key(a.key)) fail_at(name, it->first, "key '" + a.key + "' is swept twice");
+      if (sweep_override_key(b.key) == sweep_override_key(a.key)) rd.fail(it->first, "key '" + a.key + "' is swept twice");
     }
-    a.values = axis_values(name, a.key, it->second);
+    a.values = axis_values(rd, a.key, it->second);
     spec.axes.push_back(a);
   }
   if (const YAML::Node by = root["by"]) {
-    if (!by.IsMap()) fail_at(name, by, "'by' must be a map of swept keys to fragment files");
+    if (!by.IsMap()) rd.fail(by, "'by' must be a map of swept keys to fragment files");
     for (auto it = by.begin(); it != by.end(); ++it) {
       ByKey b;
       b.key = it->first.Scalar();
-      b.line = it->first.Mark().line + 1;
-      b.col = it->first.Mark().column + 1;
+      b.line = rd.line(it->first);
+      b.col = rd.col(it->first);
       bool swept = false;
       for (const auto& a : spec.axes) swept = swept || a.key == b.key;
-      if (!swept) fail_at(name, it->first, "'by." + b.key + "': '" + b.key + "' is not a swept key");
-      if (!it->second.IsScalar()) fail_at(name, it->second, "'by." + b.key + "' must be a file name");
+      if (!swept) rd.fail(it->first, "'by." + b.key + "': '" + b.key + "' is not a swept key");
+      if (!it->second.IsScalar()) rd.fail(it->second, "'by." + b.key + "' must be a file name");
       b.file = resolve(name, it->second.Scalar());
       const YAML::Node f = load_yaml(read_text(b.file, "'by' file"), b.file);
       if (!f.IsMap()) throw InputError(b.file, 1, 1, "a 'by' file must map values of '" + b.key + "' to fragments");
+      const YamlReader by_rd(b.file);
       for (auto e = f.begin(); e != f.end(); ++e) {
-        if (!e->second.IsMap()) fail_at(b.file, e->second, "the entry for '" + e->first.Scalar() + "' must be a map of scenario keys");
+        if (!e->second.IsMap()) by_rd.fail(e->second, "the entry for '" + e->first.Scalar() + "' must be a map of scenario keys");
         std::vector<Override> ov;
         flatten(e->second, "", ov);
         b.entries[e->first.Scalar()] = ov;
@@ -195,25 +163,24 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
     }
   }
   if (const YAML::Node pl = root["plot"]) {
-    if (!pl.IsMap()) fail_at(name, pl, "'plot' must be a map (x, y, series)");
+    if (!pl.IsMap()) rd.fail(pl, "'plot' must be a map (x, y, series)");
+    rd.check_keys(pl, {"series", "x", "y"}, "'plot'");
     for (auto it = pl.begin(); it != pl.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (k == "x") {
-        if (!it->second.IsScalar()) fail_at(name, it->second, "'plot.x' must be a column name");
+        if (!it->second.IsScalar()) rd.fail(it->second, "'plot.x' must be a column name");
         spec.plot.x = it->second.Scalar();
       } else if (k == "y") {
-        spec.plot.y = string_list(name, it->second, "plot.y");
+        spec.plot.y = string_list(rd, it->second, "plot.y");
       } else if (k == "series") {
-        spec.plot.series = string_list(name, it->second, "plot.series");
-      } else {
-        fail_at(name, it->first, "unknown key '" + k + "' in 'plot' (known: series, x, y)");
+        spec.plot.series = string_list(rd, it->second, "plot.series");
       }
     }
   }
   std::size_t total = 1;
   for (const auto& a : spec.axes) {
     total *= a.values.size();
-    if (total > 1000000) fail_at(name, sw, "the sweep has more than 1000000 runs");
+    if (total > 1000000) rd.fail(sw, "the sweep has more than 1000000 runs");
   }
   return spec;
 }

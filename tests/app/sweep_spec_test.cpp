@@ -102,6 +102,28 @@ TEST(SweepSpec, ErrorsPointAtTheSweepFile) {
   EXPECT_THROW(parse_sweep("base: a.yaml\nsweep: {vehicles: [1], vehicles.count: [2]}\n", "s.yaml"), InputError);
 }
 
+TEST(SweepSpec, KeyAndNumberChecksAreTheScenarioReaders) {
+  // The sweep loader reads with the scenario's YamlReader: duplicate keys, unknown keys in a range or in 'plot'
+  // and non-finite range bounds fail at their place with the reader's wording.
+  const auto expect_at = [](const std::string& yaml, int line, int col, const std::string& words) {
+    try {
+      parse_sweep(yaml, "s.yaml");
+      ADD_FAILURE() << "accepted:\n" << yaml;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "s.yaml") << e.what();
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_EQ(e.col(), col) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expect_at("base: a.yaml\nsweep: {seed: [1]}\nbase: b.yaml\n", 3, 1, "duplicate key 'base' in the sweep file");
+  expect_at("base: a.yaml\nsweep:\n  seed: {from: 1, to: 3, stp: 1}\n", 3, 26,
+            "unknown key 'stp' in range of 'seed' (known: from, step, to)");
+  expect_at("base: a.yaml\nsweep:\n  seed: {from: 1, to: .inf}\n", 3, 23, "'seed.to' must be a finite number");
+  expect_at("base: a.yaml\nsweep: {seed: [1]}\nplot: {x: vehicles, z: 1}\n", 3, 21,
+            "unknown key 'z' in 'plot' (known: series, x, y)");
+}
+
 TEST(SweepSpec, ValidationReportsTheBadRunAtTheSweepFile) {
   SweepSpec s = parse_sweep("base: tiny.yaml\nsweep:\n  vehicles: [4, 1000]\n", kData + "bad.yaml");
   try {

@@ -3,13 +3,13 @@ SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= $(shell nproc)
 PACKAGES := cmake g++ make pkg-config libbox2d-dev libosmesa6-dev libstb-dev libyaml-cpp-dev \
-  libgtest-dev libgmock-dev ffmpeg libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox parallel
+  libgtest-dev libgmock-dev ffmpeg libcli11-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox parallel ccache
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test deps configure build clean sanitize fuzz soak ci-long
+.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -76,5 +76,12 @@ SOAK_SECONDS ?=
 soak: build
 	HIGHWAYS_SOAK=1 $(if $(SOAK_SECONDS),HIGHWAYS_SOAK_SECONDS=$(SOAK_SECONDS)) ./$(BUILD)/tests/sim_tests --gtest_filter='Soak.*'
 
+# Mutation check: each mutant of tests/mutants/mutants.txt applied alone to a scratch copy (build-mutants/), rebuilt
+# incrementally and tested; fails if any mutant survives or no longer applies. MUTANTS=full (default) runs the
+# whole ctest suite per mutant (about an hour on 2 cores); MUTANTS=quick (CI) only each mutant's killing tests.
+MUTANTS ?= full
+mutants: deps
+	tests/mutants/run_mutants.sh $(if $(filter quick,$(MUTANTS)),--quick,$(if $(filter full,$(MUTANTS)),,$(error MUTANTS must be quick or full))) --jobs $(JOBS)
+
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz out
+	rm -rf $(BUILD) build-asan build-fuzz build-mutants out

@@ -36,3 +36,12 @@ add_test(NAME docs.links_detect_broken COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
   ${CMAKE_CURRENT_SOURCE_DIR}/docs/broken_fixture/page.md)
 set_tests_properties(docs.links_detect_broken PROPERTIES
   PASS_REGULAR_EXPRESSION "page.md:4: broken link missing_page.md .*1 of 3 relative links are broken")
+
+# Mutants (tests/mutants/mutants.txt, run by `make mutants`): every mutant's find text still occurs exactly once in
+# the source, so a refactor that moves the text fails here at once, not in the long run. The fixture holds a stale
+# mutant, which the check must report.
+add_test(NAME mutants.apply COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run_mutants.sh --check)
+add_test(NAME mutants.check_detects_stale COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutants/run_mutants.sh --check
+  --list ${CMAKE_CURRENT_SOURCE_DIR}/mutants/stale_fixture.txt)
+set_tests_properties(mutants.check_detects_stale PROPERTIES
+  PASS_REGULAR_EXPRESSION "stale: 'this text is not in hub.cpp' occurs 0 times in src/core/hub.cpp.*1 of 1 do not apply")

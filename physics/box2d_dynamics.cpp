@@ -312,18 +312,48 @@ void Box2dDynamics::hash_state(StateHasher& h) const {
                      t.cx, t.cy, t.cth})
       h.add(d);
   }
+  // Contacts in list order (the solver's order): flags, and the manifold whose point ids match the warm-start
+  // impulses to the next step's points.
   for (b2Contact* c = m.world->GetContactList(); c; c = c->GetNext()) {
     h.add(c->GetFixtureA()->GetBody()->GetUserData().pointer);
     h.add(c->GetFixtureB()->GetBody()->GetUserData().pointer);
     h.add(c->IsTouching());
+    h.add(c->IsEnabled());
     const b2Manifold* man = c->GetManifold();
     h.add(man->pointCount);
+    if (man->pointCount == 0) continue;  // Box2D leaves the rest of an empty manifold unwritten (whatever memory held)
+    h.add(man->type);
+    for (float f : {man->localNormal.x, man->localNormal.y, man->localPoint.x, man->localPoint.y}) h.add(f);
     for (int k = 0; k < man->pointCount; ++k) {
-      h.add(man->points[k].normalImpulse);
-      h.add(man->points[k].tangentImpulse);
+      const b2ManifoldPoint& mp = man->points[k];
+      for (float f : {mp.localPoint.x, mp.localPoint.y, mp.normalImpulse, mp.tangentImpulse}) h.add(f);
+      h.add(mp.id.key);
     }
   }
+  // The broad phase: each proxy's fat AABB (it moves only when the body leaves it, so it carries history, and pairs
+  // are made and kept from it), in the tree's traversal order (which also depends on the tree's shape).
+  struct ProxyWalk {
+    const b2BroadPhase* bp;
+    StateHasher* h;
+    bool QueryCallback(std::int32_t id) {
+      const b2AABB a = bp->GetFatAABB(id);
+      const auto* proxy = static_cast<const b2FixtureProxy*>(bp->GetUserData(id));
+      h->add(proxy->fixture->GetBody()->GetUserData().pointer);
+      for (float f : {a.lowerBound.x, a.lowerBound.y, a.upperBound.x, a.upperBound.y}) h->add(f);
+      return true;
+    }
+  };
+  const b2BroadPhase& bp = m.world->GetContactManager().m_broadPhase;
+  h.add(bp.GetProxyCount());
+  h.add(bp.GetTreeHeight());
+  b2AABB everything;
+  everything.lowerBound.Set(-1e30f, -1e30f);
+  everything.upperBound.Set(1e30f, 1e30f);
+  ProxyWalk walk{&bp, &h};
+  bp.Query(&walk, everything);
   m.contacts->hash_state(h);
+  h.add(awake_body_steps_);
+  h.add(peak_force_ratio_);
 }
 
 void Box2dDynamics::set_body_velocity_for_test(int i, double vx, double vy, double omega) {

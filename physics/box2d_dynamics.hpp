@@ -50,7 +50,8 @@ class Box2dDynamics final : public Dynamics {
   /// Contact pairs (overlapping fattened AABBs) in Box2D's contact list now, touching or not.
   long contact_pairs() const;
   /// Adds every body's pose, velocities (exact float bits) and sleep flag, the tracking references, Box2D's contact list
-  /// (touching flags and warm-start impulses) and the contact monitor's state to `h`.
+  /// (flags, manifolds with point ids and warm-start impulses), the broad phase's fat AABBs in tree order, the
+  /// contact monitor's state and the awake-body and peak-force counters to `h`.
   void hash_state(StateHasher& h) const override;
   /// Test seam: overwrites vehicle `i`'s body velocity (cells/s, rad/s) without touching its tracking reference.
   void set_body_velocity_for_test(int i, double vx, double vy, double omega);

@@ -56,6 +56,23 @@ void add_runtime(StateHasher& h, const VehicleRuntime& r) {
   h.add(r.stall_event);
 }
 
+// The space-time index in its stored order: a cell lists its stays in publish order, which depends on the history
+// of publishes rather than on the published trajectories alone, and AHA and WHCA read the stays in that order.
+void add_index(StateHasher& h, const SpaceTimeIndex& index, int cells) {
+  for (int c = 0; c < cells; ++c) {
+    const auto stays = index.stays(c);
+    h.add(static_cast<std::uint64_t>(stays.size()));
+    for (const StayInterval& s : stays) {
+      h.add(s.vehicle);
+      h.add(s.t_in);
+      h.add(s.t_out);
+      h.add(s.d);
+      add_cell(h, s.s.cell);
+      h.add(s.s.r);
+    }
+  }
+}
+
 void add_hub(StateHasher& h, const Hub& hub) {
   const int n = hub.vehicles();
   for (int v = 0; v < n; ++v) {
@@ -63,6 +80,7 @@ void add_hub(StateHasher& h, const Hub& hub) {
     add_trajectory(h, hub.trajectory(v));
   }
   const int cells = hub.grid().cells();
+  add_index(h, hub.index(), cells);
   for (int c = 0; c < cells; ++c) h.add(hub.occupant(c));
   h.add_all(hub.congestion());
   h.add(hub.now());

@@ -1,8 +1,11 @@
 // `highways sweep`: in-process parallel runs, --emit-jobs run through GNU parallel, --merge; both give the same
-// results; bad input exits 2 without writing anything.
+// results; 1 and 2 jobs write the same results.csv apart from its timing columns; bad input exits 2 without writing
+// anything.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iterator>
+#include <set>
 
 #include "src/app/sweep_results.hpp"
 #include "tests/app/cli_util.hpp"
@@ -73,6 +76,43 @@ TEST(SweepCommand, ThreadCountDoesNotChangeResults) {
     ASSERT_GE(i1, 0);
     for (std::size_t r = 0; r < t1.rows.size(); ++r) EXPECT_EQ(t1.rows[r][i1], t2.rows[r][i2]) << col;
   }
+  fs::remove_all(dir);
+}
+
+// The columns of results.csv that measure the machine rather than the run (wall and CPU times).
+const char* const kTimingColumns[] = {"cpu_per_sim_s",     "cpu_time_s",      "physics_engine_s", "plan_time_max_us",
+                                      "plan_time_mean_us", "realtime_factor", "wall_time_s"};
+
+TEST(SweepCommand, OneAndTwoJobsWriteTheSameResultsApartFromTimings) {
+  // Every planner family's kind (A*, AHA, WHCA) on both backends, with random failures, a late hub and lost messages.
+  const std::string sweep = std::string(HIGHWAYS_SOURCE_DIR) + "/tests/app/sweep_data/faulty_sweep.yaml";
+  const fs::path dir = test::temp_dir("sweep_jobs");
+  for (const char* jobs : {"1", "2"}) {
+    const auto r = test::highways("sweep " + sweep + " --out " + (dir / jobs).string() + " --jobs " + jobs + " --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  const std::string text1 = test::slurp(dir / "1" / "results.csv"), text2 = test::slurp(dir / "2" / "results.csv");
+  const Table t1 = parse_csv(text1), t2 = parse_csv(text2);
+  ASSERT_EQ(t1.columns, t2.columns);
+  ASSERT_EQ(t1.rows.size(), 12u);
+  ASSERT_EQ(t2.rows.size(), 12u);
+  std::set<std::string> timing(std::begin(kTimingColumns), std::end(kTimingColumns));
+  for (const std::string& c : timing) EXPECT_GE(t1.column(c), 0) << "timing column " << c << " is gone: update the list";
+  int compared = 0;
+  for (std::size_t k = 0; k < t1.columns.size(); ++k) {
+    if (timing.count(t1.columns[k])) continue;
+    ++compared;
+    for (std::size_t r = 0; r < t1.rows.size(); ++r)
+      EXPECT_EQ(t1.rows[r][k], t2.rows[r][k]) << t1.columns[k] << " of run " << r + 1 << " differs";
+  }
+  EXPECT_GT(compared, 20);
+  // The runs did something: faults were injected, missions completed, and the seeds gave different runs.
+  std::set<std::string> missions;
+  for (const auto& row : t1.rows) {
+    EXPECT_NE(row[t1.column("faults_injected")], "0");
+    missions.insert(row[t1.column("missions_completed")] + "/" + row[t1.column("avg_speed")]);
+  }
+  EXPECT_GT(missions.size(), 6u);
   fs::remove_all(dir);
 }
 

@@ -69,6 +69,24 @@ TEST(StateHash, SeesAPublishOffset) {
   EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
 }
 
+TEST(StateHash, SeesTheOrderOfTheSpaceTimeIndex) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  WorldState w = sim->world();
+  // Publishing a vehicle's trajectory again leaves every published trajectory as it was but moves its stays behind
+  // the other vehicles' in each cell it shares with them (AHA and WHCA read the stays in that order).
+  const Grid& g = sim->grid();
+  int v = -1;
+  for (int c = 0; c < g.cells() && v < 0; ++c) {
+    const auto stays = w.hub.index().stays(c);
+    if (stays.size() >= 2 && stays.front().vehicle != stays.back().vehicle) v = stays.front().vehicle;
+  }
+  ASSERT_GE(v, 0) << "some cell of the index should hold the stays of two vehicles";
+  const Trajectory same = w.hub.trajectory(v);
+  w.hub.publish(v, same);
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+}
+
 TEST(StateHash, SeesOneBox2dBodysVelocity) {
   DynamicsDef def;
   def.grid = Grid(10, true);

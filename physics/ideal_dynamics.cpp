@@ -1,5 +1,6 @@
 #include "physics/ideal_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,6 +44,53 @@ void unit_time_advance(const Grid& grid, const Limits& lim, const MotionGoal& go
   s.v = 0.0;
 }
 
+/// Fault (no brakes): if the step just integrated (from speed v0 to p.v, `moved` cells) decelerated harder than
+/// brake_fraction * u-bar, replaces it by a step at that deceleration (to rest at most). Returns true if it did.
+bool limit_braking(double v0, double brake_fraction, const Limits& lim, double dt, Phase1D& p, double& moved) {
+  if (brake_fraction >= 1.0 || v0 == 0.0) return false;
+  const double dv = p.v - v0;
+  const double cap = brake_fraction * lim.u_max * dt;  // largest speed change the weak brakes allow, cells/s
+  if ((dv > 0.0) == (v0 > 0.0) || std::abs(dv) <= cap) return false;  // not braking, or braking gently enough
+  const double sign = v0 > 0.0 ? 1.0 : -1.0;
+  double dx = 0.0;
+  if (cap >= std::abs(v0)) {  // comes to rest within the step
+    dx = 0.5 * v0 * (brake_fraction > 0.0 ? std::abs(v0) / (brake_fraction * lim.u_max) : dt);
+    p.v = 0.0;
+  } else {
+    dx = v0 * dt - sign * 0.5 * cap * dt;
+    p.v = v0 - sign * cap;
+  }
+  p.e += moved - dx;
+  moved = dx;
+  return true;
+}
+
+/// Fault (stuck throttle): full acceleration toward `sign` along the goal's axis up to v-bar (at v-bar at once in
+/// unit-time mode); on a bounded grid the vehicle stops against the edge (its centre at the edge cell's centre).
+void throttle_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, double dt, VehicleState& s) {
+  const double vt = goal.sign * lim.v_max;
+  double moved = 0.0;
+  if (lim.unit_time) {
+    moved = vt * dt;
+    s.v = vt;
+  } else {
+    const double t1 = std::min(dt, std::abs(vt - s.v) / lim.u_max);  // time to reach v-bar, s
+    const double u = vt > s.v ? lim.u_max : -lim.u_max;
+    moved = s.v * t1 + 0.5 * u * t1 * t1 + vt * (dt - t1);
+    s.v = t1 < dt ? vt : s.v + u * t1;
+  }
+  double& c = goal.axis == Orient::H ? s.x : s.y;
+  c = grid.wrap_coord(c + moved);
+  if (!grid.wrap()) {
+    const double hi = (goal.axis == Orient::H ? grid.width() : grid.height()) - 0.5;
+    if (c < 0.5 || c > hi) {
+      c = std::clamp(c, 0.5, hi);
+      s.v = 0.0;
+    }
+  }
+  s.omega = 0.0;
+}
+
 }  // namespace
 
 void ideal_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, double dt, VehicleState& s) {
@@ -61,13 +109,14 @@ void ideal_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, 
       const double pos = along_x ? s.x : s.y;
       const double tgt = along_x ? goal.x : goal.y;
       Phase1D p{goal.sign * grid.ahead(pos, tgt, goal.sign), s.v};
-      const double moved = bang_bang_advance(p, ax, dt);
+      double moved = bang_bang_advance(p, ax, dt);
+      const bool weak = limit_braking(s.v, goal.brake_fraction, lim, dt, p, moved);
       if (along_x) {
         s.x = grid.wrap_coord(s.x + moved);
       } else {
         s.y = grid.wrap_coord(s.y + moved);
       }
-      if (p.e == 0.0 && p.v == 0.0) {  // snapped onto the target: use its exact coordinate
+      if (!weak && p.e == 0.0 && p.v == 0.0) {  // snapped onto the target: use its exact coordinate
         if (along_x) s.x = goal.x; else s.y = goal.y;
       }
       s.v = p.v;
@@ -87,6 +136,9 @@ void ideal_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, 
       s.v = 0.0;
       return;
     }
+    case MotionGoal::Kind::Throttle:
+      throttle_advance(grid, lim, goal, dt, s);
+      return;
   }
 }
 

@@ -285,6 +285,10 @@ void Renderer::build(const SceneView& view, const FrameLayout& l) {
     };
     const double hl = v.length / 2, hwid = v.width / 2, e = std::max(px1, 0.04);
     const Rgba dark{30, 30, 30, 255};
+    if (v.violating) {
+      const double r = std::max(3 * e, 0.1);  // a thick red outline around the dark one, cells
+      box(-hl - r, hl + r, hwid + r, kViolating);
+    }
     box(-hl - e, hl + e, hwid + e, dark);
     box(-hl, hl, hwid, v.color);
     const double f0 = hl * 0.55, f1 = hl * 0.9;

@@ -22,6 +22,8 @@ inline constexpr Rgba kGridLine{210, 210, 214, 255};
 inline constexpr Rgba kText{25, 25, 30, 255};
 /// Default trajectory colour.
 inline constexpr Rgba kTrajectory{40, 60, 130, 255};
+/// Outline of a vehicle that broke a safety invariant (SceneVehicle::violating).
+inline constexpr Rgba kViolating{230, 20, 20, 255};
 
 /// Width of a trajectory line per trajectory through the cell, cells.
 inline constexpr double kWidthPerTrajectory = 0.03;

@@ -32,6 +32,7 @@ struct SceneVehicle {
   double width = 0.5;   ///< across the heading, cells
   int front = 1;        ///< +1: the front is at +heading, -1: at -heading (vehicles drive both ways)
   Rgba color;           ///< body colour
+  bool violating = false;  ///< drawn with a red outline: it broke a safety invariant (I2/I3) in this frame
 };
 
 /// A target cell, drawn as a square outline larger than a vehicle.

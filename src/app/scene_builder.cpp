@@ -103,6 +103,7 @@ SceneView build_scene(const Simulator& sim) {
     sv.width = sc.footprint.width;
     sv.front = front_of(r);
     sv.color = col;
+    sv.violating = sim.monitor().violating(v);
     view.vehicles.push_back(sv);
   }
 
@@ -114,6 +115,10 @@ SceneView build_scene(const Simulator& sim) {
   std::snprintf(line, sizeof line, "%d vehicles   avg speed %.3f cells/s   %ld missions", n, sum.avg_speed,
                 sum.missions_completed);
   view.overlay.emplace_back(line);
+  std::string bad;  // vehicles drawn with a red outline (they broke I2 or I3 at this step)
+  for (int v = 0; v < n; ++v)
+    if (view.vehicles[v].violating) bad += (bad.empty() ? "" : " ") + std::to_string(v);
+  if (!bad.empty()) view.overlay.push_back("red outline: I2/I3 violated by vehicle(s) " + bad);
   return view;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
-/// \file Fault injection settings of a scenario (`faults:`): vehicle failures, a late hub, lost messages.
+/// \file Fault injection settings of a scenario (`faults:`): vehicle failures, a late hub, lost messages, rogue
+/// vehicles.
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -12,6 +14,25 @@ struct FailureDef {
   double duration = 0.0;   ///< how long it stays inactive, s (infinity = permanently)
 };
 
+/// How a rogue vehicle breaks the protocol (`faults.rogue[].kind`).
+enum class RogueKind : std::uint8_t {
+  None,                 ///< not rogue (yet)
+  NoBrakes,             ///< `no_brakes`: decelerates at most brake_fraction * u-bar, so it overruns its reservation
+  IgnoresReservations,  ///< `ignores_reservations`: drives each leg to its break point without waiting for grants
+  StuckThrottle,        ///< `stuck_throttle`: full throttle along its axis of travel up to v-bar, never brakes or turns
+};
+
+/// Default `faults.rogue[].brake_fraction` of a no_brakes vehicle: fraction of u-bar left for braking.
+inline constexpr double kDefaultBrakeFraction = 0.25;
+
+/// One rogue vehicle: from `at` on it ignores part of the protocol (the hub's guarantee does not cover it).
+struct RogueDef {
+  int vehicle = 0;                             ///< which vehicle
+  double at = 0.0;                             ///< when it turns rogue, s
+  RogueKind kind = RogueKind::NoBrakes;        ///< what it ignores
+  double brake_fraction = kDefaultBrakeFraction;  ///< no_brakes: deceleration limit as a fraction of u-bar, in [0, 1)
+};
+
 /// All injected faults; the defaults inject nothing.
 struct FaultsDef {
   std::vector<FailureDef> failures;   ///< `faults.failures`: scheduled failures
@@ -22,10 +43,11 @@ struct FaultsDef {
   int hub_delay_rounds = 0;           ///< `faults.hub_delay_rounds`: grants answered this many hub rounds late
   double lost_grant = 0.0;            ///< `faults.lost_grant`: probability that a grant reply is lost
   double lost_release = 0.0;          ///< `faults.lost_release`: probability that a release message is lost
+  std::vector<RogueDef> rogue;        ///< `faults.rogue`: vehicles that break the protocol
   /// True when any fault is configured.
   bool any() const {
     return !failures.empty() || random_rate > 0 || every_missions > 0 || hub_delay_rounds > 0 || lost_grant > 0 ||
-           lost_release > 0;
+           lost_release > 0 || !rogue.empty();
   }
 };
 

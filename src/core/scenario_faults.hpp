@@ -1,6 +1,6 @@
 #pragma once
 /// \file The `faults:` section of a scenario: scheduled and random vehicle failures, inactivity after missions, a
-/// late hub and lost messages. Part of the scenario loader (scenario.cpp).
+/// late hub, lost messages and rogue vehicles (`faults.rogue`). Part of the scenario loader (scenario.cpp).
 #include <yaml-cpp/yaml.h>
 
 #include "src/core/scenario.hpp"
@@ -8,7 +8,8 @@
 
 namespace hw {
 
-/// Reads `faults:` into `sc.faults`; needs `sc.vehicle_count` (failures name vehicles by index).
+/// Reads `faults:` into `sc.faults`; needs `sc.vehicle_count` (failures name vehicles by index) and `sc.limits`
+/// (no_brakes rogues need finite acceleration).
 void parse_faults(const YamlReader& rd, YAML::Node root, Scenario& sc);
 
 }  // namespace hw

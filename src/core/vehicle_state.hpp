@@ -22,6 +22,7 @@ struct MotionGoal {
     Hold,       ///< stay at rest at (x, y) with heading theta
     Translate,  ///< drive along `axis` to rest at (x, y)
     Rotate,     ///< turn in place at (x, y) to rest at heading theta
+    Throttle,   ///< fault (stuck throttle): accelerate at u-bar along `axis` toward `sign` up to v-bar, never stop
   };
   Kind kind = Kind::Hold;   ///< kind of motion
   Orient axis = Orient::H;  ///< axis of travel for Translate (H: along x, V: along y)
@@ -29,6 +30,8 @@ struct MotionGoal {
   double x = 0.5;           ///< target point x (a cell centre), cells
   double y = 0.5;           ///< target point y, cells
   double theta = 0.0;       ///< target heading, rad (0 or pi/2)
+  /// Fault (no brakes): the deceleration the drive can deliver, as a fraction of u-bar (1 = intact brakes).
+  double brake_fraction = 1.0;
 };
 
 /// Heading angle of an orientation class, rad.

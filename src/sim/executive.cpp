@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/sim/faults.hpp"
 #include "src/sim/missions.hpp"
 
 namespace hw {
@@ -122,9 +123,17 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
     const VehicleState& s = w.states[v];
     MotionGoal& g = goals[v];
     const Cell here = m.grid.cell_at(s.x, s.y);
+    const RogueKind rogue = rogue_kind(w, v);
+    if (rogue == RogueKind::StuckThrottle) {  // the drive ignores the controller from now on
+      const RogueState& rs = w.rogue[v];
+      g = {MotionGoal::Kind::Throttle, rs.throttle_axis, rs.throttle_sign, s.x, s.y, s.theta};
+      continue;
+    }
     switch (r.mode) {
       case Mode::Moving: {
-        const Cell a = m.grid.cell(r.leg[r.aim]);
+        // A vehicle that ignores reservations drives to its break point w whatever it holds.
+        const int aim = rogue == RogueKind::IgnoresReservations ? static_cast<int>(r.leg.size()) - 1 : r.aim;
+        const Cell a = m.grid.cell(r.leg[aim]);
         const Dir d = move_dir(r.traj.steps[r.k].d);
         const Orient ax = r.traj.steps[r.k].s.r;
         g = {MotionGoal::Kind::Translate, ax, (d == Dir::E || d == Dir::N) ? 1 : -1, cell_centre(a.i),
@@ -139,6 +148,7 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
              orient_angle(orient_of(s.theta))};
         break;
     }
+    if (rogue == RogueKind::NoBrakes) g.brake_fraction = w.rogue[v].brake_fraction;
   }
 }
 
@@ -158,6 +168,7 @@ void advance_executors(const SimModel& m, WorldState& w, std::span<const Vehicle
       bool done = false;
       switch (r.mode) {
         case Mode::Moving:
+          if (rogue_kind(w, v) == RogueKind::IgnoresReservations) r.aim = static_cast<int>(r.leg.size()) - 1;
           if (moved > tol || std::abs(s.v) > rest) r.still_since = w.time;
           done = r.aim + 1 == static_cast<int>(r.leg.size()) && std::abs(along_to_w(m, w, v)) <= tol &&
                  std::abs(s.v) <= rest;

@@ -40,6 +40,32 @@ void update_faults(const SimModel& m, WorldState& w) {
   }
 }
 
+void update_rogues(const SimModel& m, WorldState& w) {
+  const std::vector<RogueDef>& list = m.sc.faults.rogue;
+  if (list.empty()) return;
+  if (w.rogue.empty()) w.rogue.assign(m.sc.vehicle_count, RogueState{});
+  for (const RogueDef& d : list) {
+    RogueState& rs = w.rogue[d.vehicle];
+    if (rs.kind != RogueKind::None || w.time < d.at - kTimeEps) continue;
+    rs.kind = d.kind;
+    ++w.faults_injected;
+    if (d.kind == RogueKind::NoBrakes) rs.brake_fraction = d.brake_fraction;
+    if (d.kind == RogueKind::StuckThrottle) {
+      // The throttle sticks driving the way the vehicle goes: its speed's sign, else its leg's direction, else +.
+      const VehicleState& s = w.states[d.vehicle];
+      const VehicleRuntime& r = w.vehicles[d.vehicle];
+      rs.throttle_axis = orient_of(s.theta);
+      rs.throttle_sign = 1;
+      if (s.v != 0.0) {
+        rs.throttle_sign = s.v > 0.0 ? 1 : -1;
+      } else if (r.mode == Mode::Moving) {
+        const Dir dir = move_dir(r.traj.steps[r.k].d);
+        rs.throttle_sign = (dir == Dir::E || dir == Dir::N) ? 1 : -1;
+      }
+    }
+  }
+}
+
 void fail_after_mission_if_due(const SimModel& m, WorldState& w, int v) {
   const int every = m.sc.faults.every_missions;
   if (every > 0 && w.vehicles[v].missions % every == 0) fail_vehicle(w, v, m.sc.faults.every_duration);

@@ -1,6 +1,7 @@
 #pragma once
 /// \file Fault injection (`faults:`): failed vehicles stop inside their reservation and fall silent; a late hub
-/// answers requests some rounds late; grant replies and release messages get lost. Every draw uses `w.fault_rng`.
+/// answers requests some rounds late; grant replies and release messages get lost; rogue vehicles break the
+/// protocol (weak brakes, no waiting for grants, a stuck throttle). Every draw uses `w.fault_rng`.
 #include <span>
 
 #include "src/sim/sim_model.hpp"
@@ -29,5 +30,14 @@ bool grant_reply_lost(const SimModel& m, WorldState& w);
 
 /// True when a release message is lost (`faults.lost_release`): the hub keeps the cells until the next round.
 bool release_lost(const SimModel& m, WorldState& w);
+
+/// Every physics step, before the controllers: turns the vehicles listed in `faults.rogue` rogue once the clock
+/// reaches their `at` (sizes `w.rogue` on the first call; nothing when no rogue is configured).
+void update_rogues(const SimModel& m, WorldState& w);
+
+/// The rogue kind of vehicle v now (RogueKind::None when it is not rogue).
+inline RogueKind rogue_kind(const WorldState& w, int v) {
+  return w.rogue.empty() ? RogueKind::None : w.rogue[v].kind;
+}
 
 }  // namespace hw

@@ -37,6 +37,8 @@ class SafetyMonitor {
   /// `version` must change whenever any list changes, as the hub's version() does.
   std::string check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
                           const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
+  /// True when vehicle v broke I2 or I3 at the last check (for drawing it; false before the first check).
+  bool violating(int v) const { return v < static_cast<int>(last_ok_.size()) && last_ok_[v] != 3; }
 
  private:
   template <class Reserved>

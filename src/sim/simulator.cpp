@@ -105,6 +105,7 @@ void Simulator::plan(int v, double cost_scale, bool commit) {
 
 void Simulator::step() {
   if (w_.step % round_steps_ == 0) hub_round();
+  update_rogues(model_, w_);
   run_controllers(model_, w_, goals_);
   before_ = w_.states;
   dyn_->step(goals_, sc_.dt, w_.states);

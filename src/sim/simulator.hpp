@@ -74,6 +74,8 @@ class Simulator {
   const Dynamics& dynamics() const { return *dyn_; }
   /// The planner.
   const Planner& planner() const { return *planner_; }
+  /// The safety monitor (which vehicles broke I2/I3 at the last step).
+  const SafetyMonitor& monitor() const { return monitor_; }
   /// The motion goals of the last step (what the controllers asked for).
   const std::vector<MotionGoal>& goals() const { return goals_; }
   /// Figures so far.

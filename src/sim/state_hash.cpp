@@ -129,6 +129,14 @@ std::uint64_t state_hash(const WorldState& w, const Dynamics& dyn) {
     h.add(p.violations);
   }
   h.add(w.faults_injected);
+  if (!w.rogue.empty()) {  // only with `faults.rogue` (runs without it hash exactly as before it existed)
+    for (const RogueState& r : w.rogue) {
+      h.add(r.kind);
+      h.add(r.brake_fraction);
+      h.add(r.throttle_axis);
+      h.add(r.throttle_sign);
+    }
+  }
   dyn.hash_state(h);
   return h.value();
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "src/core/faults_def.hpp"
 #include "src/core/hub.hpp"
 #include "src/core/rng.hpp"
 #include "src/core/trajectory.hpp"
@@ -76,6 +77,14 @@ struct PendingRequest {
   std::vector<int> cells;  ///< cells (dense) asked for, in order
 };
 
+/// What a rogue vehicle (`faults.rogue`) ignores, once it has turned rogue.
+struct RogueState {
+  RogueKind kind = RogueKind::None;  ///< None until its `at`
+  double brake_fraction = 1.0;       ///< no_brakes: deceleration limit, fraction of u-bar
+  Orient throttle_axis = Orient::H;  ///< stuck_throttle: axis it drives along (its heading's at `at`)
+  int throttle_sign = 1;             ///< stuck_throttle: +1 toward +x/+y, -1 toward -x/-y
+};
+
 /// Everything that changes during a run.
 struct WorldState {
   /// The state at time 0 before vehicles are placed: `vehicles` vehicles on `grid` (which must outlive it).
@@ -95,7 +104,8 @@ struct WorldState {
   SafetyCounts safety;                   ///< invariant violations and contacts so far
   std::vector<StallEvent> stalls;        ///< stall events so far
   std::vector<TimelinePoint> timeline;   ///< samples every monitor.timeline_period
-  long faults_injected = 0;              ///< failures + delayed grants + lost messages injected
+  long faults_injected = 0;              ///< failures + delayed grants + lost messages + rogue vehicles injected
+  std::vector<RogueState> rogue;         ///< per vehicle when `faults.rogue` is configured, else empty
   double plan_time_total_us = 0.0;       ///< wall time of all plan() calls, microseconds (measured, not hashed)
   double plan_time_max_us = 0.0;         ///< longest plan() call, microseconds (measured, not hashed)
 };

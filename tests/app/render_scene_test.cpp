@@ -63,6 +63,20 @@ TEST(RenderScene, ReservedCellIsGreenVehicleHasItsColourEmptyCellIsBackground) {
   EXPECT_NEAR(view.paths[0].points.front().x, sim->world().states[0].x, 1e-12);
 }
 
+TEST(RenderScene, TheRogueVehicleBreakingAnInvariantIsFlaggedAndNamedInTheOverlay) {
+  auto sim = make_simulator(parse_scenario(std::string(kTiny) + "faults:\n  rogue: [{vehicle: 0, at: 0, kind: stuck_throttle}]\n",
+                                           "tiny.yaml"));
+  sim->run_until(5.5);  // past its target (5, 1), beyond the cells it reserved
+  ASSERT_GT(sim->world().safety.cannot_stop, 0);
+  const SceneView view = build_scene(*sim);
+  EXPECT_TRUE(view.vehicles[0].violating);
+  EXPECT_FALSE(view.vehicles[1].violating);
+  EXPECT_EQ(view.overlay.back(), "red outline: I2/I3 violated by vehicle(s) 0");
+  const SceneView safe = build_scene(*tiny_sim(5.5));
+  EXPECT_FALSE(safe.vehicles[0].violating);
+  EXPECT_EQ(safe.overlay.size(), 2u);
+}
+
 TEST(RenderScene, VehicleColoursDifferAndAreNotReservationGreen) {
   for (int v = 0; v < 200; ++v) {
     EXPECT_FALSE(greenish(vehicle_color(v))) << v;

@@ -137,3 +137,40 @@ TEST(RunCommand, HelpOnEverySubcommand) {
 }
 
 }  // namespace hw
+
+namespace hw {
+
+// `run --strict` on the shipped rogue-vehicle scenarios (scenarios/faults/): exit 3, one line on stderr naming the
+// invariant, the time, the vehicle and the cells; no JSON. Without --strict the same run finishes (exit 0) and
+// reports the violations in the JSON.
+class StrictRogue : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(StrictRogue, ExitsThreeWithOneLine) {
+  const auto& [kind, dynamics] = GetParam();
+  const std::string file = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/faults/rogue_" + kind + ".yaml";
+  const auto dir = test::temp_dir(std::string("strict_") + kind + "_" + dynamics);
+  const auto json = dir / "r.json";
+  const std::string args = file + " --quiet --dynamics " + dynamics + " --json " + json.string();
+  const auto r = test::highways("run " + args + " --strict");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("highways: strict: I", 0), 0u) << r.err;  // I2 or I3
+  for (const char* word : {" violated at t=", "vehicle 3 ", "cells [", "but holds ["})
+    EXPECT_NE(r.err.find(word), std::string::npos) << word << " missing in: " << r.err;
+  EXPECT_FALSE(fs::exists(json));
+  const auto ok = test::highways("run " + args);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const auto j = nlohmann::json::parse(test::slurp(json));
+  EXPECT_GT(j["safety"]["cannot_stop"].get<long>(), 0);
+  EXPECT_GT(j["safety"]["footprint_outside"].get<long>(), 0);
+  EXPECT_GE(j["faults_injected"].get<long>(), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, StrictRogue,
+                         ::testing::Combine(::testing::Values("no_brakes", "ignores_reservations", "stuck_throttle"),
+                                            ::testing::Values("ideal", "box2d")),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                         });
+
+}  // namespace hw

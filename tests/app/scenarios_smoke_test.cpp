@@ -1,4 +1,5 @@
-// Every file under scenarios/ loads and runs briefly (ideal dynamics, a few simulated seconds).
+// Every file under scenarios/ loads and runs briefly (ideal dynamics, a few simulated seconds). Scenarios with rogue
+// vehicles (`faults.rogue`, scenarios/faults/) run to their end instead and must break the invariants.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,6 +20,12 @@ TEST(ScenariosSmoke, EveryScenarioFileLoadsAndRuns) {
     try {
       const Scenario sc = load_scenario(e.path().string(), {{"dynamics", "ideal"}});
       auto sim = make_simulator(sc);
+      if (!sc.faults.rogue.empty()) {
+        sim->run_until(sc.duration);
+        EXPECT_GT(sim->summary().safety.footprint_outside + sim->summary().safety.cannot_stop, 0)
+            << "a rogue vehicle broke neither I2 nor I3";
+        continue;
+      }
       sim->set_strict(true);
       sim->run_until(std::min(sc.duration, 3.0));
       EXPECT_EQ(sim->summary().safety.total(), 0);

@@ -156,3 +156,32 @@ TEST(Box2dDynamics, RejectsUnknownParametersAndStepsBox2dWouldClamp) {
 
 }  // namespace
 }  // namespace hw
+
+namespace hw {
+namespace {
+
+// Fault modes (faults.rogue) reach the bodies through the reference profile: the body follows it with forces.
+TEST(Box2dDynamics, WeakBrakesAndAStuckThrottleDriveTheBodyLikeTheIdealProfile) {
+  for (const bool throttle : {false, true}) {
+    SCOPED_TRACE(throttle ? "stuck throttle" : "weak brakes");
+    const DynamicsDef def = def_of(40);
+    Box2dDynamics box(def, ParamSet{});
+    std::vector<VehicleState> b(1, VehicleState{5.5, 5.5, 0.0, 0.0, 0.0});
+    std::vector<VehicleState> ideal = b;
+    box.reset(b);
+    MotionGoal g = throttle ? MotionGoal{MotionGoal::Kind::Throttle, Orient::H, 1, 5.5, 5.5, 0.0} : translate_x(7.5, 5.5);
+    g.brake_fraction = throttle ? 1.0 : 0.25;
+    const std::vector<MotionGoal> goals(1, g);
+    for (int k = 0; k < 300; ++k) {
+      box.step(goals, def.dt, b);
+      ideal_advance(def.grid, def.limits, g, def.dt, ideal[0]);
+    }
+    EXPECT_NEAR(b[0].x, ideal[0].x, 1e-3);
+    EXPECT_NEAR(b[0].v, ideal[0].v, 1e-3);
+    // Either way the body is well past the point a nominal vehicle would be at rest on (7.5).
+    EXPECT_GT(b[0].x, 7.5 + 0.3);
+  }
+}
+
+}  // namespace
+}  // namespace hw

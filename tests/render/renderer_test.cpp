@@ -133,5 +133,19 @@ TEST(Renderer, FrontMarkIsAtTheFrontEnd) {
   EXPECT_NE(b.at(west, row), kRed);
 }
 
+TEST(Renderer, AViolatingVehicleHasARedOutline) {
+  SceneView v = base_scene();
+  v.vehicles.push_back(vehicle_at(4.5, 4.5, kBlue));
+  Renderer r(400, 400);
+  const FrameLayout l = r.layout(v);
+  // Just outside the body's long side (half-width 0.25 cells): the dark outline, then the red one.
+  const int col = l.centre_px(4), row = static_cast<int>(l.py(4.5 + 0.25 + 0.08));
+  EXPECT_NE(r.draw(v).at(col, row), kViolating);
+  v.vehicles[0].violating = true;
+  const Image& img = r.draw(v);
+  EXPECT_EQ(img.at(col, row), kViolating);
+  EXPECT_EQ(img.at(col, l.centre_py(4)), kBlue);  // the body keeps its colour
+}
+
 }  // namespace
 }  // namespace hw

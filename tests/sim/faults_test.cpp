@@ -208,3 +208,167 @@ TEST(FaultModel, WithoutLossesNoFaultDrawIsMade) {
 }
 
 }  // namespace hw
+
+// Rogue vehicles (faults.rogue): faults the hub's guarantee does not cover. The safety monitor must see them.
+namespace hw {
+namespace {
+
+/// Vehicle 0 drives east from (1, 1) to `target` on a 20x20 torus; vehicle 1 is parked at (5, 1) when `blocker`.
+std::unique_ptr<Simulator> rogue_pair(const std::string& rogue, int target, bool blocker,
+                                      const std::string& dynamics = "ideal") {
+  std::string yaml = "grid: {size: 20}\ndynamics: " + dynamics + "\nplanner: {name: astar}\nvehicles:\n  list:\n" +
+                     "    - {start: [1, 1], heading: H, targets: [[" + std::to_string(target) + ", 1]]}\n";
+  yaml += blocker ? "    - {start: [5, 1], heading: H, targets: []}\n" : "    - {start: [15, 15], heading: H, targets: []}\n";
+  yaml += "duration: 30\n";
+  if (!rogue.empty()) yaml += "faults:\n  rogue: [" + rogue + "]\n";
+  return test::sim_from_yaml(yaml);
+}
+
+/// Runs to `t` in strict mode; returns the abort message ("" if the run stayed safe).
+std::string strict_abort(Simulator& sim, double t) {
+  sim.set_strict(true);
+  try {
+    sim.run_until(t);
+  } catch (const SafetyAbort& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(RogueVehicles, TurnRogueAtTheirTimeAndCountAsInjectedFaults) {
+  auto sim = rogue_pair("{vehicle: 0, at: 2.5, kind: stuck_throttle}", 9, false);
+  sim->run_until(2.49);
+  EXPECT_EQ(rogue_kind(sim->world(), 0), RogueKind::None);
+  EXPECT_EQ(sim->world().faults_injected, 0);
+  sim->run_until(2.51);
+  EXPECT_EQ(rogue_kind(sim->world(), 0), RogueKind::StuckThrottle);
+  EXPECT_EQ(rogue_kind(sim->world(), 1), RogueKind::None);
+  EXPECT_EQ(sim->world().faults_injected, 1);
+  EXPECT_EQ(sim->goals()[0].kind, MotionGoal::Kind::Throttle);
+  // Without the key nothing is rogue and no per-vehicle rogue state exists (the state hash is unchanged).
+  auto plain = rogue_pair("", 9, false);
+  plain->run_until(3.0);
+  EXPECT_TRUE(plain->world().rogue.empty());
+}
+
+TEST(RogueVehicles, NoBrakesHandsItsBrakeFractionToTheDynamicsOnlyForTheRogue) {
+  auto sim = rogue_pair("{vehicle: 0, at: 0, kind: no_brakes, brake_fraction: 0.1}", 9, false);
+  sim->run_until(0.5);
+  EXPECT_EQ(sim->goals()[0].brake_fraction, 0.1);
+  EXPECT_EQ(sim->goals()[1].brake_fraction, 1.0);
+  auto dflt = rogue_pair("{vehicle: 1, at: 0, kind: no_brakes}", 9, false);
+  dflt->run_until(0.5);
+  EXPECT_EQ(dflt->goals()[0].brake_fraction, 1.0);
+  EXPECT_EQ(dflt->goals()[1].brake_fraction, kDefaultBrakeFraction);
+  EXPECT_EQ(kDefaultBrakeFraction, 0.25);  // as docs/reliability.md says
+}
+
+TEST(RogueVehicles, NoBrakesOverrunsItsTargetAndBreaksI3ThenI2) {
+  // Control: the same drive with intact brakes ends at rest on the target, safely.
+  auto ok = rogue_pair("", 6, false);
+  EXPECT_EQ(strict_abort(*ok, 12.0), "");
+  EXPECT_EQ(ok->world().states[0].x, 6.5);
+  auto sim = rogue_pair("{vehicle: 0, at: 0, kind: no_brakes, brake_fraction: 0.25}", 6, false);
+  const std::string first = strict_abort(*sim, 12.0);
+  EXPECT_EQ(first.rfind("I3 violated at t=", 0), 0u) << first;
+  EXPECT_NE(first.find("vehicle 0"), std::string::npos) << first;
+  EXPECT_NE(first.find("would stop over cells [6,1] [7,1]"), std::string::npos) << first;
+  auto free_run = rogue_pair("{vehicle: 0, at: 0, kind: no_brakes, brake_fraction: 0.25}", 6, false);
+  free_run->run_until(12.0);
+  const SafetyCounts& s = free_run->world().safety;
+  EXPECT_GT(s.cannot_stop, 0);
+  EXPECT_GT(s.footprint_outside, 0);
+  EXPECT_EQ(s.reservation_overlaps, 0);  // the hub itself never double-books
+  EXPECT_EQ(free_run->world().vehicles[0].missions, 0);  // it never came to rest on its target
+}
+
+TEST(RogueVehicles, IgnoresReservationsDrivesIntoTheParkedVehicleTheOthersWaitFor) {
+  // Control: vehicle 0 waits behind the parked vehicle 1 (the hub never grants it (5, 1)).
+  auto ok = rogue_pair("", 8, true);
+  EXPECT_EQ(strict_abort(*ok, 20.0), "");
+  EXPECT_LE(ok->world().states[0].x, 4.5);  // at most the centre of (4, 1)
+  auto sim = rogue_pair("{vehicle: 0, at: 0, kind: ignores_reservations}", 8, true);
+  sim->run_until(0.5);
+  // It aims at its leg's break point (8, 1) although the hub holds (5, 1) for vehicle 1.
+  EXPECT_EQ(sim->goals()[0].x, 8.5);
+  EXPECT_FALSE(sim->hub().holds(0, sim->grid().index({5, 1})));
+  const std::string first = strict_abort(*sim, 20.0);
+  EXPECT_EQ(first.rfind("I3 violated at t=", 0), 0u) << first;
+  EXPECT_NE(first.find("vehicle 0"), std::string::npos) << first;
+  EXPECT_NE(first.find("[5,1]"), std::string::npos) << first;
+  // With rigid bodies it hits the parked vehicle.
+  auto rigid = rogue_pair("{vehicle: 0, at: 0, kind: ignores_reservations}", 8, true, "box2d");
+  rigid->run_until(20.0);
+  EXPECT_GE(rigid->world().safety.vehicle_contacts, 1);
+  EXPECT_GT(rigid->world().safety.footprint_outside, 0);
+}
+
+TEST(RogueVehicles, StuckThrottleKeepsDrivingAtVBarPastItsTarget) {
+  auto sim = rogue_pair("{vehicle: 0, at: 1.0, kind: stuck_throttle}", 4, false);
+  sim->run_until(8.0);
+  const VehicleState& s = sim->world().states[0];
+  EXPECT_NEAR(s.v, 1.0, 1e-12);  // v-bar, eastwards, for good
+  EXPECT_GT(s.x, 4.5 + 3.0);
+  EXPECT_EQ(s.y, 1.5);
+  EXPECT_EQ(sim->world().vehicles[0].missions, 0);
+  EXPECT_GT(sim->world().safety.cannot_stop, 0);
+  EXPECT_GT(sim->world().safety.footprint_outside, 0);
+}
+
+TEST(RogueVehicles, BadRogueEntriesAreLocatedErrors) {
+  const char* base = "grid: {size: 10}\nvehicles: {count: 3}\nfaults:\n  rogue: [";
+  for (const char* bad : {"{vehicle: 0, at: 1, kind: reckless}", "{vehicle: 3, at: 1, kind: no_brakes}",
+                          "{vehicle: 0, at: -0.5, kind: no_brakes}", "{vehicle: 0, at: 1}",
+                          "{vehicle: 0, at: 1, kind: no_brakes, brake_fraction: 1}",
+                          "{vehicle: 0, at: 1, kind: stuck_throttle, brake_fraction: 0.5}",
+                          "{vehicle: 0, at: 1, kind: no_brakes}, {vehicle: 0, at: 2, kind: stuck_throttle}",
+                          "{vehicle: 0, at: 1, kind: no_brakes, speed: 2}"}) {
+    SCOPED_TRACE(bad);
+    try {
+      test::sim_from_yaml(std::string(base) + bad + "]\n");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), 4) << e.what();
+      EXPECT_GT(e.col(), 10) << e.what();
+    }
+  }
+  EXPECT_THROW(test::sim_from_yaml("grid: {size: 10}\nvehicles: {count: 3}\nlimits: {accel: inf}\nfaults:\n"
+                                   "  rogue: [{vehicle: 0, at: 1, kind: no_brakes}]\n"),
+               InputError);
+  EXPECT_NO_THROW(test::sim_from_yaml(std::string(base) + "{vehicle: 2, at: 0, kind: ignores_reservations}]\n"));
+}
+
+// The shipped scenarios (scenarios/faults/rogue_*.yaml) on both backends: the first violation is vehicle 3's, at or
+// after its `at` (20 s), and the run without the rogue is safe.
+class ShippedRogueScenario : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(ShippedRogueScenario, FirstViolationIsTheRoguesAndRigidBodiesCollide) {
+  const auto& [kind, dynamics] = GetParam();
+  const std::string file = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/faults/rogue_" + kind + ".yaml";
+  auto sim = make_simulator(load_scenario(file, {{"dynamics", dynamics}}));
+  const std::string first = strict_abort(*sim, 40.0);
+  EXPECT_NE(first.find("vehicle 3 "), std::string::npos) << first;
+  EXPECT_GE(sim->world().time, 20.0);
+  EXPECT_TRUE(first.rfind("I2 violated", 0) == 0 || first.rfind("I3 violated", 0) == 0) << first;
+  auto full = make_simulator(load_scenario(file, {{"dynamics", dynamics}}));
+  full->run_until(40.0);
+  const SafetyCounts& s = full->world().safety;
+  EXPECT_GT(s.footprint_outside, 0);
+  EXPECT_GT(s.cannot_stop, 0);
+  if (std::string(dynamics) == "box2d") {
+    EXPECT_GT(s.vehicle_contacts, 0) << "Box2D saw no contact";
+  }
+  auto control = make_simulator(load_scenario(file, {{"dynamics", dynamics}, {"faults.rogue", "[]"}}));
+  EXPECT_EQ(strict_abort(*control, 40.0), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, ShippedRogueScenario,
+                         ::testing::Combine(::testing::Values("no_brakes", "ignores_reservations", "stuck_throttle"),
+                                            ::testing::Values("ideal", "box2d")),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                         });
+
+}  // namespace hw

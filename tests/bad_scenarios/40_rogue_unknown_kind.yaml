@@ -1,0 +1,4 @@
+grid: {size: 10}
+vehicles: {count: 3}
+faults:
+  rogue: [{vehicle: 1, at: 5, kind: no_steering}]

@@ -17,9 +17,9 @@ void parse_rogue(const YamlReader& rd, const YAML::Node& list, Scenario& sc) {
     rd.check_keys(e, {"vehicle", "at", "kind", "brake_fraction"}, "'" + name + "'");
     if (!e["vehicle"] || !e["at"] || !e["kind"]) rd.fail(e, "'" + name + "' needs vehicle, at and kind");
     RogueDef d;
-    d.vehicle = static_cast<int>(rd.integer(e["vehicle"], name + ".vehicle", 0, sc.vehicle_count - 1));
+    d.vehicle = static_cast<int>(rd.integer(e["vehicle"], name + ".vehicle", 0, sc.vehicle_count - 1));  // rogue
     d.at = rd.number(e["at"], name + ".at");
-    if (d.at < 0) rd.fail(e["at"], "'" + name + ".at' must not be negative");
+    if (d.at < 0) rd.fail(e["at"], "'" + name + ".at' must not be negative");  // a rogue's at
     const std::string kind = rd.string(e["kind"], name + ".kind");
     if (kind == "no_brakes") {
       d.kind = RogueKind::NoBrakes;

@@ -131,9 +131,7 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
     }
     switch (r.mode) {
       case Mode::Moving: {
-        // A vehicle that ignores reservations drives to its break point w whatever it holds.
-        const int aim = rogue == RogueKind::IgnoresReservations ? static_cast<int>(r.leg.size()) - 1 : r.aim;
-        const Cell a = m.grid.cell(r.leg[aim]);
+        const Cell a = m.grid.cell(r.leg[r.aim]);
         const Dir d = move_dir(r.traj.steps[r.k].d);
         const Orient ax = r.traj.steps[r.k].s.r;
         g = {MotionGoal::Kind::Translate, ax, (d == Dir::E || d == Dir::N) ? 1 : -1, cell_centre(a.i),
@@ -168,6 +166,7 @@ void advance_executors(const SimModel& m, WorldState& w, std::span<const Vehicle
       bool done = false;
       switch (r.mode) {
         case Mode::Moving:
+          // A vehicle that ignores reservations aims at its break point w whatever it holds.
           if (rogue_kind(w, v) == RogueKind::IgnoresReservations) r.aim = static_cast<int>(r.leg.size()) - 1;
           if (moved > tol || std::abs(s.v) > rest) r.still_since = w.time;
           done = r.aim + 1 == static_cast<int>(r.leg.size()) && std::abs(along_to_w(m, w, v)) <= tol &&

@@ -28,6 +28,22 @@ TEST(StateHash, ACopyOfTheStateHashesTheSame) {
   EXPECT_EQ(state_hash(copy, sim->dynamics()), state_hash(*sim));
 }
 
+TEST(StateHash, SeesTheRogueStateOnlyWhenRoguesAreConfigured) {
+  auto sim = test::sim_from_yaml(std::string(kFleet) + "  # (the faults line above is replaced)\n",
+                                 {{"faults.rogue", "[{vehicle: 0, at: 1, kind: no_brakes}]"}});
+  sim->run_until(3.0);
+  ASSERT_EQ(sim->world().rogue.size(), 20u);
+  WorldState w = sim->world();
+  w.rogue[0].brake_fraction = 0.5;
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+  w = sim->world();
+  w.rogue[5].kind = RogueKind::StuckThrottle;
+  EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
+  auto plain = test::sim_from_yaml(kFleet);
+  plain->run_until(3.0);
+  EXPECT_TRUE(plain->world().rogue.empty());  // nothing extra hashed: default runs hash as before
+}
+
 TEST(StateHash, SeesTheMissionStream) {
   auto sim = test::sim_from_yaml(kFleet);
   sim->run_until(3.0);

@@ -76,6 +76,15 @@ std::vector<ParamSpec> planner_specs(const std::string& name) {
   return specs;
 }
 
+const PlannerCatalog& planner_catalog() {
+  static const PlannerCatalog catalog = [] {
+    PlannerCatalog c;
+    for (const std::string& n : planner_names()) c.planners.push_back({n, planner_specs(n)});
+    return c;
+  }();
+  return catalog;
+}
+
 std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& options) {
   const std::string& name = sc.planner.name;
   const std::string where = sc.planner.line > 0 ? sc.file : sc.file + " (command line)";

@@ -82,8 +82,8 @@ Scenario bench_scenario(const BenchArgs& a, const std::vector<Override>& ov) {
   std::vector<Override> all;
   for (const auto& s : a.sets) all.push_back(parse_override(s));
   all.insert(all.end(), ov.begin(), ov.end());
-  if (a.scenario.empty()) return parse_scenario(kDefaultScenario, "<bench default>", all);
-  return load_scenario(a.scenario, all);
+  if (a.scenario.empty()) return parse_scenario(kDefaultScenario, "<bench default>", planner_catalog(), all);
+  return load_scenario(a.scenario, planner_catalog(), all);
 }
 
 /// One measured run in this thread: sim time, wall and CPU time, peak memory; with a warm-up, also the CPU time

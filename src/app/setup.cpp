@@ -26,7 +26,7 @@ std::vector<Override> overrides_of(const RunOptions& o) {
 }
 
 Scenario load_with_options(const std::string& path, const RunOptions& o) {
-  return load_scenario(path, overrides_of(o));
+  return load_scenario(path, planner_catalog(), overrides_of(o));
 }
 
 std::unique_ptr<Simulator> make_simulator(const Scenario& sc) {

@@ -1,7 +1,6 @@
 #include "src/app/sweep_command.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +9,7 @@
 #include "src/app/sweep_runner.hpp"
 #include "src/app/sweep_spec.hpp"
 #include "src/core/input_error.hpp"
+#include "src/core/text_file.hpp"
 
 namespace hw {
 namespace fs = std::filesystem;
@@ -66,8 +66,8 @@ int do_merge(const SweepArgs& a) {
   std::error_code ec;
   if (fs::exists(fs::path(a.merge) / "sweep.json", ec)) {
     try {
-      std::ifstream in(fs::path(a.merge) / "sweep.json");
-      title = title_of(nlohmann::json::parse(in).at("sweep_file").get<std::string>());
+      const std::string manifest = read_text_file((fs::path(a.merge) / "sweep.json").string(), "sweep manifest");
+      title = title_of(nlohmann::json::parse(manifest).at("sweep_file").get<std::string>());
     } catch (const std::exception&) {
     }
   }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -15,6 +14,7 @@
 #include "src/app/sweep_plot.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/stats.hpp"
+#include "src/core/text_file.hpp"
 
 namespace hw {
 namespace fs = std::filesystem;
@@ -48,13 +48,6 @@ std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream b;
-  b << in.rdbuf();
-  return b.str();
 }
 
 /// Swept key as a CSV column.
@@ -327,7 +320,7 @@ std::vector<RunRecord> read_sweep_dir(const std::string& dir, std::vector<std::s
   if (fs::exists(manifest, ec)) {
     nlohmann::json m;
     try {
-      m = nlohmann::json::parse(read_file(manifest));
+      m = nlohmann::json::parse(read_text_file(manifest.string(), "sweep manifest"));
       swept_keys.clear();
       for (const auto& a : m.at("axes")) swept_keys.push_back(a.at("key").get<std::string>());
       const auto& p = m.at("plot");
@@ -341,12 +334,12 @@ std::vector<RunRecord> read_sweep_dir(const std::string& dir, std::vector<std::s
         const fs::path jf = fs::path(dir) / r.at("json").get<std::string>();
         if (fs::exists(jf, ec)) {
           try {
-            rec.json = nlohmann::json::parse(read_file(jf));
+            rec.json = nlohmann::json::parse(read_text_file(jf.string(), "run JSON"));
           } catch (const nlohmann::json::exception& e) {
             rec.error = "unreadable run JSON: " + std::string(e.what());
           }
         } else if (fs::exists(jf.string() + ".error", ec)) {
-          rec.error = read_file(jf.string() + ".error");
+          rec.error = read_text_file(jf.string() + ".error", "run error file");
           while (!rec.error.empty() && (rec.error.back() == '\n' || rec.error.back() == '\r')) rec.error.pop_back();
         } else {
           rec.error = "missing";
@@ -374,7 +367,7 @@ std::vector<RunRecord> read_sweep_dir(const std::string& dir, std::vector<std::s
     RunRecord rec;
     rec.id = ++id;
     try {
-      rec.json = nlohmann::json::parse(read_file(f));
+      rec.json = nlohmann::json::parse(read_text_file(f.string(), "run JSON"));
     } catch (const nlohmann::json::exception& e) {
       rec.error = f.filename().string() + ": unreadable run JSON";
     }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/bench_memory.hpp"
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
@@ -15,7 +16,7 @@ namespace hw {
 namespace {
 
 nlohmann::json run_with(const RunJob& job, const std::function<void(double)>& frac) {
-  const Scenario sc = load_scenario(job.scenario, job.overrides);
+  const Scenario sc = load_scenario(job.scenario, planner_catalog(), job.overrides);
   auto sim = make_simulator(sc);
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_s();

@@ -4,12 +4,13 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 #include "src/core/input_error.hpp"
+#include "src/core/text_file.hpp"
 #include "src/core/yaml_reader.hpp"
 
 namespace hw {
@@ -76,16 +77,6 @@ std::vector<std::string> string_list(const YamlReader& rd, const YAML::Node& n, 
   return out;
 }
 
-std::string read_text(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a " + what);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open " + what);
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
-}
-
 std::string resolve(const std::string& file, const std::string& rel) {
   namespace fs = std::filesystem;
   fs::path p(rel);
@@ -150,7 +141,7 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
       if (!swept) rd.fail(it->first, "'by." + b.key + "': '" + b.key + "' is not a swept key");
       if (!it->second.IsScalar()) rd.fail(it->second, "'by." + b.key + "' must be a file name");
       b.file = resolve(name, it->second.Scalar());
-      const YAML::Node f = load_yaml(read_text(b.file, "'by' file"), b.file);
+      const YAML::Node f = load_yaml(read_text_file(b.file, "'by' file"), b.file);
       if (!f.IsMap()) throw InputError(b.file, 1, 1, "a 'by' file must map values of '" + b.key + "' to fragments");
       const YamlReader by_rd(b.file);
       for (auto e = f.begin(); e != f.end(); ++e) {
@@ -186,14 +177,14 @@ SweepSpec parse_sweep(const std::string& yaml, const std::string& name) {
 }
 
 std::vector<Override> fragment_overrides(const std::string& path) {
-  const YAML::Node frag = load_yaml(read_text(path, "YAML fragment"), path);
+  const YAML::Node frag = load_yaml(read_text_file(path, "YAML fragment"), path);
   if (!frag.IsMap()) throw InputError(path, 1, 1, "an included fragment must be a map of scenario keys");
   std::vector<Override> out;
   flatten(frag, "", out);
   return out;
 }
 
-SweepSpec load_sweep(const std::string& path) { return parse_sweep(read_text(path, "sweep file"), path); }
+SweepSpec load_sweep(const std::string& path) { return parse_sweep(read_text_file(path, "sweep file"), path); }
 
 std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
   std::size_t total = 1;
@@ -238,7 +229,7 @@ void validate_sweep(const SweepSpec& spec, const std::vector<SweepRun>& runs) {
     }
     if (!seen.insert(sig).second) continue;
     try {
-      const Scenario sc = load_scenario(spec.base, run.overrides);
+      const Scenario sc = load_scenario(spec.base, planner_catalog(), run.overrides);
       (void)make_simulator(sc);
     } catch (const InputError& e) {
       std::string what;

@@ -87,7 +87,7 @@ int do_tune(const TuneArgs& a) {
     fixed.insert(fixed.end(), ov.begin(), ov.end());
   }
   for (const auto& o : overrides_of(opt)) fixed.push_back(o);
-  const Scenario base = load_scenario(a.scenario, fixed);
+  const Scenario base = load_scenario(a.scenario, planner_catalog(), fixed);
   (void)make_simulator(base);
   const std::vector<ParamSpec> specs = planner_specs(a.planner);
   std::vector<TuneParam> params;

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "src/core/input_error.hpp"
+#include "src/core/text_file.hpp"
 
 namespace hw {
 namespace {
@@ -207,14 +206,7 @@ MapData parse_kiva_map(const std::string& text, const std::string& name) {
 }
 
 MapData load_map_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a map file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open map file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  const std::string text = read_text_file(path, "map file");
   if (text.find('\0') != std::string::npos) throw InputError(path, 1, 1, "binary data: not a map file");
   std::string head;
   for (char c : text) {

@@ -2,10 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "src/core/input_error.hpp"
 #include "src/core/scenario_faults.hpp"
@@ -13,6 +10,7 @@
 #include "src/core/scenario_floor.hpp"
 #include "src/core/scenario_overrides.hpp"
 #include "src/core/scenario_sections.hpp"
+#include "src/core/text_file.hpp"
 #include "src/core/yaml_reader.hpp"
 
 namespace hw {
@@ -22,7 +20,7 @@ const std::set<std::string> kTopKeys = {"grid", "vehicles", "limits", "hub", "ph
                                         "seed", "duration", "outputs", "map", "missions", "faults", "monitor"};
 
 /// Reads every section of the scenario `root`, in an order where each section finds what it depends on.
-Scenario parse_root(YAML::Node root, const YamlReader& rd) {
+Scenario parse_root(YAML::Node root, const YamlReader& rd, const PlannerCatalog& planners) {
   if (!root || root.IsNull()) throw InputError(rd.file(), 1, 1, "empty scenario: expected a map with at least 'grid'");
   if (!root.IsMap()) rd.fail(root, "a scenario must be a YAML map of sections (grid, vehicles, ...)");
   rd.check_keys(root, kTopKeys, "the scenario");
@@ -35,7 +33,7 @@ Scenario parse_root(YAML::Node root, const YamlReader& rd) {
   parse_hub(rd, root, sc);
   parse_physics(rd, root, sc);
   parse_dynamics(rd, root, sc);
-  parse_planner(rd, root, sc);
+  parse_planner(rd, root, planners, sc);
   parse_run(rd, root, sc);
   parse_faults(rd, root, sc);
   parse_monitor(rd, root, sc);
@@ -55,7 +53,8 @@ Grid Scenario::make_grid() const {
   return Grid(grid_size, grid_height > 0 ? grid_height : grid_size, wrap, blocked);
 }
 
-Scenario parse_scenario(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides) {
+Scenario parse_scenario(const std::string& yaml, const std::string& name, const PlannerCatalog& planners,
+                        const std::vector<Override>& overrides) {
   YAML::Node root = load_yaml(yaml, name);
   if (!overrides.empty()) {
     if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
@@ -63,23 +62,16 @@ Scenario parse_scenario(const std::string& yaml, const std::string& name, const 
   }
   const YamlReader rd(name, apply_overrides(root, overrides));
   try {
-    return parse_root(root, rd);
+    return parse_root(root, rd, planners);
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.line + 1, e.mark.column + 1, e.msg);
   }
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path, 0, 0, "is a directory, not a scenario file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "cannot open scenario file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+Scenario load_scenario(const std::string& path, const PlannerCatalog& planners, const std::vector<Override>& overrides) {
+  const std::string text = read_text_file(path, "scenario file");
   if (text.find('\0') != std::string::npos) throw InputError(path, 1, 1, "binary data: not a YAML scenario");
-  return parse_scenario(text, path, overrides);
+  return parse_scenario(text, path, planners, overrides);
 }
 
 }  // namespace hw

@@ -11,6 +11,7 @@
 #include "src/core/grid.hpp"
 #include "src/core/limits.hpp"
 #include "src/core/param_set.hpp"
+#include "src/core/planner_catalog.hpp"
 
 namespace hw {
 
@@ -87,10 +88,13 @@ struct Override {
 /// Parses "key=value" into an Override; throws InputError (file "--set") when malformed.
 Override parse_override(const std::string& text);
 
-/// Loads and validates a scenario file with overrides applied; throws InputError on any problem.
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+/// Loads and validates a scenario file with overrides applied; throws InputError on any problem. `planners` are
+/// the planners the scenario may name (sub-maps of `planner:` named after one are its per-planner blocks).
+Scenario load_scenario(const std::string& path, const PlannerCatalog& planners,
+                       const std::vector<Override>& overrides = {});
 
-/// Validates a scenario given as YAML text (`name` is used in messages); throws InputError.
-Scenario parse_scenario(const std::string& yaml, const std::string& name, const std::vector<Override>& overrides = {});
+/// Validates a scenario given as YAML text (`name` is used in messages); throws InputError. See load_scenario.
+Scenario parse_scenario(const std::string& yaml, const std::string& name, const PlannerCatalog& planners,
+                        const std::vector<Override>& overrides = {});
 
 }  // namespace hw

@@ -71,7 +71,7 @@ void parse_dynamics(const YamlReader& rd, YAML::Node root, Scenario& sc) {
   sc.dynamics_col = rd.col(dn);
 }
 
-void parse_planner(const YamlReader& rd, YAML::Node root, Scenario& sc) {
+void parse_planner(const YamlReader& rd, YAML::Node root, const PlannerCatalog& planners, Scenario& sc) {
   const YAML::Node pl = root["planner"];
   if (!pl) return;
   sc.planner.common.file = rd.file();
@@ -87,11 +87,10 @@ void parse_planner(const YamlReader& rd, YAML::Node root, Scenario& sc) {
   sc.planner.line = rd.line(pl["name"]);
   sc.planner.col = rd.col(pl["name"]);
   // Sub-maps named after a planner are per-planner blocks; everything else is common.
-  static const std::set<std::string> kPlanners = {"astar", "myopic", "rba", "fha", "aha", "whca"};
   std::set<std::string> skip = {"name"};
   for (auto it = pl.begin(); it != pl.end(); ++it) {
     const std::string k = it->first.Scalar();
-    if (kPlanners.count(k)) {
+    if (planners.find(k)) {
       skip.insert(k);
       rd.require_map(it->second, "planner." + k);
       ParamSet block;

@@ -21,9 +21,10 @@ void parse_physics(const YamlReader& rd, YAML::Node root, Scenario& sc);
 /// Reads `dynamics:` (the backend name, validated when the backend is made) and where it was written.
 void parse_dynamics(const YamlReader& rd, YAML::Node root, Scenario& sc);
 
-/// Reads `planner:` (a name, or a map with `name`, common parameters and per-planner blocks) into `sc.planner`;
-/// parameter names and ranges are checked when the planner is made.
-void parse_planner(const YamlReader& rd, YAML::Node root, Scenario& sc);
+/// Reads `planner:` (a name, or a map with `name`, common parameters and per-planner blocks) into `sc.planner`:
+/// a sub-map named after a planner of `planners` is that planner's block. Parameter names and ranges are checked
+/// when the planner is made.
+void parse_planner(const YamlReader& rd, YAML::Node root, const PlannerCatalog& planners, Scenario& sc);
 
 /// Reads `seed:` and `duration:` (s).
 void parse_run(const YamlReader& rd, YAML::Node root, Scenario& sc);

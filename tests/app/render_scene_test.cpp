@@ -1,6 +1,7 @@
 // The platform view of a tiny explicit scenario: scene builder + renderer, checked pixel by pixel.
 #include <gtest/gtest.h>
 
+#include "planning/planner_factory.hpp"
 #include "render/renderer.hpp"
 #include "src/app/highway_map.hpp"
 #include "src/app/scene_builder.hpp"
@@ -22,7 +23,7 @@ duration: 20
 )";
 
 std::unique_ptr<Simulator> tiny_sim(double t) {
-  auto sim = make_simulator(parse_scenario(kTiny, "tiny.yaml"));
+  auto sim = make_simulator(parse_scenario(kTiny, "tiny.yaml", planner_catalog()));
   sim->run_until(t);
   return sim;
 }
@@ -65,7 +66,7 @@ TEST(RenderScene, ReservedCellIsGreenVehicleHasItsColourEmptyCellIsBackground) {
 
 TEST(RenderScene, TheRogueVehicleBreakingAnInvariantIsFlaggedAndNamedInTheOverlay) {
   auto sim = make_simulator(parse_scenario(std::string(kTiny) + "faults:\n  rogue: [{vehicle: 0, at: 0, kind: stuck_throttle}]\n",
-                                           "tiny.yaml"));
+                                           "tiny.yaml", planner_catalog()));
   sim->run_until(5.5);  // past its target (5, 1), beyond the cells it reserved
   ASSERT_GT(sim->world().safety.cannot_stop, 0);
   const SceneView view = build_scene(*sim);
@@ -87,7 +88,7 @@ TEST(RenderScene, VehicleColoursDifferAndAreNotReservationGreen) {
 }
 
 TEST(HighwayMapTest, EastboundVehicleMakesItsRowOneWayEast) {
-  auto sim = make_simulator(parse_scenario(kTiny, "tiny.yaml"));
+  auto sim = make_simulator(parse_scenario(kTiny, "tiny.yaml", planner_catalog()));
   HighwayMap map(10, 10);
   while (sim->world().time < 8.0) {
     sim->step();

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
@@ -18,7 +19,7 @@ TEST(ScenariosSmoke, EveryScenarioFileLoadsAndRuns) {
     if (e.path().filename().string().find("sweep") != std::string::npos) continue;
     ++count;
     try {
-      const Scenario sc = load_scenario(e.path().string(), {{"dynamics", "ideal"}});
+      const Scenario sc = load_scenario(e.path().string(), planner_catalog(), {{"dynamics", "ideal"}});
       auto sim = make_simulator(sc);
       if (!sc.faults.rogue.empty()) {
         sim->run_until(sc.duration);

@@ -2,6 +2,7 @@
 // parameters exit 2 without output.
 #include <gtest/gtest.h>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 #include "src/app/sweep_spec.hpp"
 #include "tests/app/cli_util.hpp"
@@ -20,7 +21,7 @@ TEST(TuneCommand, WritesAFragmentThatScenariosAccept) {
   EXPECT_EQ(ov[0].key, "planner.astar.replan_after");
   const double v = std::stod(ov[0].value);
   EXPECT_GE(v, 0.1);  // inside the parameter's range
-  const Scenario sc = load_scenario(base, ov);
+  const Scenario sc = load_scenario(base, planner_catalog(), ov);
   EXPECT_NO_THROW((void)make_simulator(sc));
   const std::string md = test::slurp(dir / "t.md");
   EXPECT_NE(md.find("| `replan_after` |"), std::string::npos) << md;

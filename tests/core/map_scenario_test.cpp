@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/scenario.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 
 std::string where(const std::string& yaml) {
   try {
-    parse_scenario(yaml, "s.yaml");
+    parse_scenario(yaml, "s.yaml", planner_catalog());
   } catch (const InputError& e) {
     return std::to_string(e.line()) + ":" + std::to_string(e.col());
   }
@@ -21,7 +22,7 @@ std::string where(const std::string& yaml) {
 
 std::string message(const std::string& yaml) {
   try {
-    parse_scenario(yaml, "s.yaml");
+    parse_scenario(yaml, "s.yaml", planner_catalog());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -32,7 +33,7 @@ std::string message(const std::string& yaml) {
 
 TEST(MapScenario, WarehouseGeneratorSetsSizeObstaclesEndpointsHomes) {
   const Scenario sc = parse_scenario(
-      "map: {warehouse: {}}\nmissions: {targets: endpoints, starts: homes}\nvehicles: {count: 100}\n", "s.yaml");
+      "map: {warehouse: {}}\nmissions: {targets: endpoints, starts: homes}\nvehicles: {count: 100}\n", "s.yaml", planner_catalog());
   EXPECT_EQ(sc.grid_size, 46);
   EXPECT_EQ(sc.grid_height, 33);
   EXPECT_FALSE(sc.wrap);
@@ -50,7 +51,7 @@ TEST(MapScenario, WarehouseGeneratorSetsSizeObstaclesEndpointsHomes) {
 
 TEST(MapScenario, MapFileIsRelativeToTheScenario) {
   const std::string path = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/warehouse/kiva_file.yaml";
-  const Scenario sc = load_scenario(path);
+  const Scenario sc = load_scenario(path, planner_catalog());
   EXPECT_EQ(sc.grid_size, 46);
   EXPECT_EQ(sc.grid_height, 33);
   EXPECT_EQ(sc.endpoints.size(), 480u);
@@ -58,7 +59,7 @@ TEST(MapScenario, MapFileIsRelativeToTheScenario) {
 
 TEST(MapScenario, ObstaclesOnAPlainGrid) {
   const Scenario sc =
-      parse_scenario("grid: {size: 5, wrap: false, obstacles: [[1, 1], [3, 2]]}\nvehicles: {count: 3}\n", "s.yaml");
+      parse_scenario("grid: {size: 5, wrap: false, obstacles: [[1, 1], [3, 2]]}\nvehicles: {count: 3}\n", "s.yaml", planner_catalog());
   const Grid g = sc.make_grid();
   EXPECT_TRUE(g.blocked({1, 1}));
   EXPECT_TRUE(g.blocked({3, 2}));
@@ -91,10 +92,10 @@ TEST(MapScenario, UnreachableTargetsAreScenarioErrors) {
 }
 
 TEST(MapScenario, AccelInfIsUnitTime) {
-  const Scenario sc = parse_scenario("grid: {size: 5}\nvehicles: {count: 1}\nlimits: {accel: inf}\n", "s.yaml");
+  const Scenario sc = parse_scenario("grid: {size: 5}\nvehicles: {count: 1}\nlimits: {accel: inf}\n", "s.yaml", planner_catalog());
   EXPECT_TRUE(sc.limits.unit_time);
   EXPECT_TRUE(std::isinf(sc.limits.u_max));
-  EXPECT_FALSE(parse_scenario("grid: {size: 5}\nvehicles: {count: 1}\n", "s.yaml").limits.unit_time);
+  EXPECT_FALSE(parse_scenario("grid: {size: 5}\nvehicles: {count: 1}\n", "s.yaml", planner_catalog()).limits.unit_time);
   EXPECT_EQ(where("grid: {size: 5}\nvehicles: {count: 1}\nlimits: {accel: 3}\n"), "3:17");
   EXPECT_EQ(where("grid: {size: 5}\nvehicles: {count: 1}\nlimits: {accel: inf, u_max: 2}\n"), "3:17");
 }

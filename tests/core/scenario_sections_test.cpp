@@ -15,7 +15,7 @@ limits: {accel: inf, v_max: 2}
 hub: {period: 0.2}
 physics: {dt: 0.02, gain: 3}
 dynamics: ideal
-planner: {name: astar, replan_after: 4}
+planner: {name: astar, replan_after: 4, astar: {k: 1}}
 seed: 7
 duration: 33
 monitor: {stall_after: 5, timeline_period: 2}
@@ -38,9 +38,12 @@ outputs: {json: o.json}
   EXPECT_EQ(sc.dynamics, "ideal");
   EXPECT_EQ(sc.dynamics_line, 5);
   EXPECT_EQ(sc.dynamics_col, 11);
-  parse_planner(rd, root, sc);
+  PlannerCatalog planners;
+  planners.planners.push_back({"astar", {}});
+  parse_planner(rd, root, planners, sc);
   EXPECT_EQ(sc.planner.name, "astar");
   EXPECT_EQ(sc.planner.common.values.at("replan_after").value, 4.0);
+  EXPECT_EQ(sc.planner.blocks.at("astar").values.at("k").value, 1.0);
   parse_run(rd, root, sc);
   EXPECT_EQ(sc.seed, 7u);
   EXPECT_EQ(sc.duration, 33.0);

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/core/input_error.hpp"
 
 namespace hw {
@@ -13,7 +14,7 @@ namespace {
 /// Parses text that must fail; returns the error (line/col checked by the caller).
 InputError fails(const std::string& yaml, const std::vector<Override>& o = {}) {
   try {
-    parse_scenario(yaml, "bad.yaml", o);
+    parse_scenario(yaml, "bad.yaml", planner_catalog(), o);
   } catch (const InputError& e) {
     return e;
   }
@@ -53,7 +54,7 @@ seed: 7
 duration: 33
 outputs: {json: out.json}
 )",
-                                     "ok.yaml");
+                                     "ok.yaml", planner_catalog());
   EXPECT_EQ(sc.grid_size, 12);
   EXPECT_FALSE(sc.wrap);
   ASSERT_EQ(sc.vehicle_count, 2);
@@ -75,12 +76,12 @@ outputs: {json: out.json}
 }
 
 TEST(Scenario, OverridesReplaceAndAddKeys) {
-  const Scenario sc = parse_scenario("grid: {size: 10}\nvehicles: {count: 5}\n", "o.yaml",
+  const Scenario sc = parse_scenario("grid: {size: 10}\nvehicles: {count: 5}\n", "o.yaml", planner_catalog(),
                                      {{"vehicles.count", "9"}, {"planner.name", "rba"}, {"limits.v_max", "3"}});
   EXPECT_EQ(sc.vehicle_count, 9);
   EXPECT_EQ(sc.planner.name, "rba");
   EXPECT_DOUBLE_EQ(sc.limits.v_max, 3.0);
-  EXPECT_THROW(parse_scenario("grid: {size: 10}\nvehicles: {count: 5}\n", "o.yaml", {{"grid.size.x", "1"}}),
+  EXPECT_THROW(parse_scenario("grid: {size: 10}\nvehicles: {count: 5}\n", "o.yaml", planner_catalog(), {{"grid.size.x", "1"}}),
                InputError);
   EXPECT_THROW(parse_override("novalue"), InputError);
   EXPECT_EQ(parse_override("a.b=c=d").value, "c=d");

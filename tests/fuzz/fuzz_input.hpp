@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planning/planner_factory.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/scenario.hpp"
 
@@ -36,7 +37,7 @@ inline std::string load_fuzz_input(std::string text, const std::string& name) {
     }
   }
   try {
-    const Scenario sc = parse_scenario(text, name, overrides);
+    const Scenario sc = parse_scenario(text, name, planner_catalog(), overrides);
     (void)sc.make_grid();
   } catch (const InputError& e) {
     return e.what();

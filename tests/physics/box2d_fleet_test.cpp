@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
@@ -13,7 +14,7 @@ namespace {
 void run_fleet(int vehicles) {
   const std::string yaml = "grid: {size: 20, wrap: true}\nvehicles: {count: " + std::to_string(vehicles) +
                            "}\ndynamics: box2d\nplanner: {name: aha}\nseed: 7\nduration: 200\n";
-  const Scenario sc = parse_scenario(yaml, "fleet.yaml");
+  const Scenario sc = parse_scenario(yaml, "fleet.yaml", planner_catalog());
   auto sim = make_simulator(sc);
   ASSERT_EQ(sim->dynamics().name(), "box2d");
   sim->run_until(sc.duration);

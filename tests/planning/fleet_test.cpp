@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
@@ -12,7 +13,7 @@ namespace {
 RunSummary run_fleet(const std::string& planner, int seed, bool congestion) {
   std::vector<Override> o = {{"planner.name", planner}, {"seed", std::to_string(seed)}, {"dynamics", "ideal"}};
   if (congestion) o.push_back({"planner.congestion.enabled", "true"});
-  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/default.yaml", o);
+  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/default.yaml", planner_catalog(), o);
   EXPECT_EQ(sc.grid_size, 20);
   EXPECT_EQ(sc.vehicle_count, 100);
   EXPECT_DOUBLE_EQ(sc.duration, 200.0);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
@@ -25,7 +26,7 @@ struct Outcome {
 
 Outcome run(const std::string& file, std::vector<Override> o) {
   o.push_back({"dynamics", "ideal"});  // fast and exact; the files themselves use the default backend
-  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/paper/" + file, o);
+  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/paper/" + file, planner_catalog(), o);
   auto sim = make_simulator(sc);
   sim->set_strict(true);
   const int n = sc.vehicle_count;

@@ -2,12 +2,13 @@
 // round goes on and nothing crashes.
 #include <gtest/gtest.h>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
 
 TEST(SearchBound, FailedPlansAreRetriedWhileTheFleetKeepsWorking) {
-  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/paper/table2_50x50.yaml",
+  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/paper/table2_50x50.yaml", planner_catalog(),
                                     {{"planner.aha.max_expansions", "100"}, {"duration", "20"}, {"dynamics", "ideal"}});
   auto sim = make_simulator(sc);
   sim->set_strict(true);

@@ -11,6 +11,7 @@
 #include <ostream>
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/sim/state_hash.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
@@ -172,7 +173,7 @@ TEST_P(DeterminismWarehouse, FinalStateHashesToTheRecordedValue) {
   const Recorded& c = GetParam();
   auto run = [&] {
     auto sim = make_simulator(load_scenario(
-        kKiva, {{"planner.name", c.planner}, {"dynamics", c.backend}, {"vehicles.count", "60"}}));
+        kKiva, planner_catalog(), {{"planner.name", c.planner}, {"dynamics", c.backend}, {"vehicles.count", "60"}}));
     sim->run_until(kKivaSeconds);
     EXPECT_GT(sim->summary().missions_completed, 0);
     return state_hash(*sim);

@@ -3,6 +3,7 @@
 // trajectory re-published with times from now (so AHA's predictions see where it really is).
 #include <gtest/gtest.h>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 #include "src/sim/executive.hpp"
 #include "tests/sim/sim_test_util.hpp"
@@ -19,7 +20,7 @@ vehicles:
     - {start: [7, 5], heading: V, targets: []}
 planner: {name: astar, replan_after: 1000}
 duration: 30
-)", "<test>");
+)", "<test>", planner_catalog());
   auto sim = make_simulator(sc);
   sim->run_until(20.0);
   const VehicleRuntime& r = sim->world().vehicles[0];

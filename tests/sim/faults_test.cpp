@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/planner_factory.hpp"
 #include "src/core/input_error.hpp"
 #include "src/sim/faults.hpp"
 #include "tests/sim/sim_test_util.hpp"
@@ -347,12 +348,12 @@ class ShippedRogueScenario : public ::testing::TestWithParam<std::tuple<const ch
 TEST_P(ShippedRogueScenario, FirstViolationIsTheRoguesAndRigidBodiesCollide) {
   const auto& [kind, dynamics] = GetParam();
   const std::string file = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/faults/rogue_" + kind + ".yaml";
-  auto sim = make_simulator(load_scenario(file, {{"dynamics", dynamics}}));
+  auto sim = make_simulator(load_scenario(file, planner_catalog(), {{"dynamics", dynamics}}));
   const std::string first = strict_abort(*sim, 40.0);
   EXPECT_NE(first.find("vehicle 3 "), std::string::npos) << first;
   EXPECT_GE(sim->world().time, 20.0);
   EXPECT_TRUE(first.rfind("I2 violated", 0) == 0 || first.rfind("I3 violated", 0) == 0) << first;
-  auto full = make_simulator(load_scenario(file, {{"dynamics", dynamics}}));
+  auto full = make_simulator(load_scenario(file, planner_catalog(), {{"dynamics", dynamics}}));
   full->run_until(40.0);
   const SafetyCounts& s = full->world().safety;
   EXPECT_GT(s.footprint_outside, 0);
@@ -360,7 +361,7 @@ TEST_P(ShippedRogueScenario, FirstViolationIsTheRoguesAndRigidBodiesCollide) {
   if (std::string(dynamics) == "box2d") {
     EXPECT_GT(s.vehicle_contacts, 0) << "Box2D saw no contact";
   }
-  auto control = make_simulator(load_scenario(file, {{"dynamics", dynamics}, {"faults.rogue", "[]"}}));
+  auto control = make_simulator(load_scenario(file, planner_catalog(), {{"dynamics", dynamics}, {"faults.rogue", "[]"}}));
   EXPECT_EQ(strict_abort(*control, 40.0), "");
 }
 

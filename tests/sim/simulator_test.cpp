@@ -40,7 +40,7 @@ class ContactFromStep final : public Dynamics {
 }  // namespace
 
 TEST(Simulator, TheTimelineCountsAContactOfTheSampledStep) {
-  const Scenario sc = parse_scenario(kFleet, "<test>");
+  const Scenario sc = parse_scenario(kFleet, "<test>", planner_catalog());
   PlannerOptions opt;
   auto planner = make_planner(sc, opt);
   DynamicsDef def;

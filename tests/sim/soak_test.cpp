@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
@@ -16,7 +17,7 @@ namespace hw {
 TEST(Soak, OneHourDenseFleetWithFaults) {
   if (!std::getenv("HIGHWAYS_SOAK")) GTEST_SKIP() << "set HIGHWAYS_SOAK=1 (make soak) to run the one-hour soak";
   const auto path = std::filesystem::path(HIGHWAYS_SOURCE_DIR) / "scenarios" / "soak.yaml";
-  const Scenario sc = load_scenario(path.string());
+  const Scenario sc = load_scenario(path.string(), planner_catalog());
   double duration = sc.duration;  // s
   if (const char* secs = std::getenv("HIGHWAYS_SOAK_SECONDS")) {
     duration = std::stod(secs);

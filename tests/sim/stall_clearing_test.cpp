@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "planning/planner_factory.hpp"
 #include "src/app/setup.hpp"
 
 namespace hw {
@@ -11,7 +12,7 @@ class StallClearing : public ::testing::TestWithParam<int> {};
 
 TEST_P(StallClearing, AhaClearsEveryStalledGroupOnTheDefaultScenario) {
   const auto path = std::filesystem::path(HIGHWAYS_SOURCE_DIR) / "scenarios" / "default.yaml";
-  const Scenario sc = load_scenario(path.string(), {{"dynamics", "ideal"}, {"planner.name", "aha"},
+  const Scenario sc = load_scenario(path.string(), planner_catalog(), {{"dynamics", "ideal"}, {"planner.name", "aha"},
                                                     {"seed", std::to_string(GetParam())}});
   auto sim = make_simulator(sc);
   sim->run_until(sc.duration);

@@ -19,7 +19,7 @@ void run_fleet(const std::string& planner, int vehicles, bool unit_time, double 
                              {"vehicles.count", std::to_string(vehicles)},
                              {"dynamics", "ideal"}};
   if (unit_time) o.push_back({"limits.accel", "inf"});
-  const Scenario sc = load_scenario(kKiva, o);
+  const Scenario sc = load_scenario(kKiva, planner_catalog(), o);
   auto sim = make_simulator(sc);
   sim->run_until(seconds);
   const RunSummary s = sim->summary();
@@ -47,7 +47,7 @@ TEST(WarehouseFleet, UnitTimeFleets) {
 }
 
 TEST(WarehouseFleet, StartsOnHomeCells) {
-  const Scenario sc = load_scenario(kKiva, {{"missions.starts", "homes"}, {"vehicles.count", "192"}});
+  const Scenario sc = load_scenario(kKiva, planner_catalog(), {{"missions.starts", "homes"}, {"vehicles.count", "192"}});
   auto sim = make_simulator(sc);
   const Grid& g = sim->grid();
   for (const VehicleState& s : sim->world().states) {

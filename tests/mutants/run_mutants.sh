@@ -6,7 +6,8 @@
 #
 #   run_mutants.sh [--quick] [--check] [--only ID[,ID...]] [--jobs N] [--list FILE]
 #
-#   (default)  full mode: builds everything and runs ctest (minus tests labelled `long`, per-test timeout 300 s)
+#   (default)  full mode: builds everything and runs ctest (minus tests labelled `long` and the list's own checks
+#              mutants.*, per-test timeout 300 s)
 #   --quick    builds only the test binaries named by the mutants' `quick:` lines and runs those filters
 #   --check    only checks that every mutant applies to the current tree (each find text occurs exactly once)
 #   --only     runs the listed mutants only
@@ -31,7 +32,7 @@ while [ $# -gt 0 ]; do
     --only) ONLY=${2:?--only needs a list of ids}; shift ;;
     --jobs) JOBS=${2:?--jobs needs a number}; shift ;;
     --list) LIST=${2:?--list needs a file}; shift ;;
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^set /{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_mutants.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -225,10 +226,12 @@ run_tests() {
   : > "$log"
   if [ "$MODE" = full ]; then
     rm -f "$BUILD/Testing/Temporary/LastTestsFailed.log"
-    (cd "$BUILD" && ctest -j "$JOBS" --timeout "$CTEST_TIMEOUT" -LE long --output-on-failure) >> "$log" 2>&1 || status=1
+    # mutants.* check this list against the tree, which a mutant changes on purpose: they are no killers.
+    (cd "$BUILD" && ctest -j "$JOBS" --timeout "$CTEST_TIMEOUT" -LE long -E '^mutants\.' --output-on-failure) \
+      >> "$log" 2>&1 || status=1
     if [ $status = 1 ]; then
       if [ -s "$BUILD/Testing/Temporary/LastTestsFailed.log" ]; then
-        sed 's/^[0-9]*://' "$BUILD/Testing/Temporary/LastTestsFailed.log"
+        sed 's/^[0-9]*://; s/  # GetParam() = .*//' "$BUILD/Testing/Temporary/LastTestsFailed.log"
       else
         echo "ctest failed (see $log)"
       fi

@@ -36,7 +36,6 @@ nlohmann::json run_with(const RunJob& job, const std::function<void(double)>& fr
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-nlohmann::json run_one(const RunJob& job) { return run_with(job, {}); }
 
 std::vector<RunOutcome> run_jobs(const std::vector<RunJob>& jobs, int threads, const std::string& label,
                                  bool progress) {

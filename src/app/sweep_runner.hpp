@@ -30,7 +30,4 @@ int default_jobs();
 std::vector<RunOutcome> run_jobs(const std::vector<RunJob>& jobs, int threads, const std::string& label,
                                  bool progress);
 
-/// Runs one job in the calling thread; throws InputError or std::exception on failure.
-nlohmann::json run_one(const RunJob& job);
-
 }  // namespace hw

@@ -6,7 +6,11 @@
 namespace hw {
 namespace {
 
-constexpr double kEps = 1e-12;
+constexpr double kEps = 1e-12;       // a speed this close to a limit (or to 0) counts as on it, cells/s
+constexpr double kCurveEps = 1e-12;  // braking distance this close to the distance left: on the switching curve, cells
+constexpr double kTimeTol = 1e-9;    // a segment this close to the time to rest is the braking-to-rest one, s
+constexpr double kArriveEps = 1e-9;  // at rest this close to the target counts as on it (drift removed), cells
+constexpr int kMaxSegments = 8;      // segments followed per call (brake away, accelerate, coast, brake; with slack)
 
 /// The phase of the optimal law: constant acceleration u for at most `duration` seconds.
 struct Segment {
@@ -18,8 +22,8 @@ struct Segment {
 Segment segment_forward(double e, double v, Axis1D a) {
   if (v < -kEps) return {a.u_max, -v / a.u_max};  // moving away: brake to rest first
   v = std::max(v, 0.0);
-  const double b = v * v / (2.0 * a.u_max);
-  if (b >= e - 1e-12) {
+  const double b = braking_distance(v, a);
+  if (b >= e - kCurveEps) {
     // On (or beyond) the switching curve: full braking.
     if (v <= kEps) return {0.0, 0.0};
     return {-a.u_max, v / a.u_max};
@@ -47,7 +51,7 @@ double bang_bang_command(Phase1D s, Axis1D a) { return segment(s, a).u; }
 double bang_bang_advance(Phase1D& s, Axis1D a, double dt) {
   double moved = 0.0;
   double left = dt;
-  for (int iter = 0; iter < 8 && left > 0.0; ++iter) {
+  for (int iter = 0; iter < kMaxSegments && left > 0.0; ++iter) {
     const Segment g = segment(s, a);
     if (g.duration <= 0.0 && g.u == 0.0) {
       // At rest on the target.
@@ -57,7 +61,7 @@ double bang_bang_advance(Phase1D& s, Axis1D a, double dt) {
     }
     const double t = std::min(std::max(g.duration, 0.0), left);
     const bool braking_to_rest = g.u != 0.0 && (g.u > 0.0) != (s.v > 0.0) && std::abs(s.v) > kEps &&
-                                 std::abs(g.duration - std::abs(s.v) / a.u_max) < 1e-9;
+                                 std::abs(g.duration - std::abs(s.v) / a.u_max) < kTimeTol;
     const double dx = s.v * t + 0.5 * g.u * t * t;
     s.v += g.u * t;
     s.e -= dx;
@@ -65,7 +69,7 @@ double bang_bang_advance(Phase1D& s, Axis1D a, double dt) {
     left -= t;
     if (braking_to_rest && t >= g.duration) {
       s.v = 0.0;
-      if (std::abs(s.e) < 1e-9) {  // reached the target exactly: remove rounding drift
+      if (std::abs(s.e) < kArriveEps) {  // reached the target exactly: remove rounding drift
         moved += s.e;
         s.e = 0.0;
         return moved;
@@ -86,14 +90,14 @@ double rest_to_rest_time(double distance, Axis1D a) {
 
 double time_to_target(Phase1D s, Axis1D a) {
   double total = 0.0;
-  for (int iter = 0; iter < 8; ++iter) {
+  for (int iter = 0; iter < kMaxSegments; ++iter) {
     const Segment g = segment(s, a);
     if (g.duration <= 0.0) break;
     const double dx = s.v * g.duration + 0.5 * g.u * g.duration * g.duration;
     s.v += g.u * g.duration;
     s.e -= dx;
     total += g.duration;
-    if (std::abs(s.v) < 1e-12 && std::abs(s.e) < 1e-9) break;
+    if (std::abs(s.v) < kEps && std::abs(s.e) < kArriveEps) break;
   }
   return total;
 }

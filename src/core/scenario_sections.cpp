@@ -8,6 +8,12 @@
 namespace hw {
 namespace {
 
+constexpr double kMaxDt = 0.1;               // longest physics step, s (the messages say "0.1 s")
+constexpr double kStepMultipleTol = 1e-6;    // hub.period / physics.dt this close to a whole number is one
+constexpr double kMaxDuration = 1e7;         // longest simulated time, s (the message says "1e7 s")
+constexpr double kMinTimelinePeriod = 0.1;   // shortest spacing of timeline samples, s (the message says "0.1 s")
+constexpr long kMaxSeed = 9007199254740991L; // 2^53 - 1: the largest seed a double (YAML number) holds exactly
+
 /// True for the YAML spellings of infinity accepted by `limits.accel`.
 bool is_infinity(const YAML::Node& n) {
   if (!n.IsScalar()) return false;
@@ -55,9 +61,9 @@ void parse_physics(const YamlReader& rd, YAML::Node root, Scenario& sc) {
     sc.physics.file = rd.file();
     rd.params(ph, "", sc.physics, {"dt"});
   }
-  if (sc.dt > 0.1) rd.fail(root["physics"]["dt"], "'physics.dt' must be at most 0.1 s");
+  if (sc.dt > kMaxDt) rd.fail(root["physics"]["dt"], "'physics.dt' must be at most 0.1 s");
   const double ratio = sc.hub_period / sc.dt;
-  if (std::abs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1) {
+  if (std::abs(ratio - std::round(ratio)) > kStepMultipleTol || std::round(ratio) < 1) {
     const YAML::Node where = root["hub"] ? root["hub"] : root;
     rd.fail(where, "'hub.period' must be a whole multiple of 'physics.dt'");
   }
@@ -103,10 +109,10 @@ void parse_planner(const YamlReader& rd, YAML::Node root, const PlannerCatalog& 
 }
 
 void parse_run(const YamlReader& rd, YAML::Node root, Scenario& sc) {
-  if (root["seed"]) sc.seed = static_cast<std::uint64_t>(rd.integer(root["seed"], "seed", 0, 9007199254740991L));
+  if (root["seed"]) sc.seed = static_cast<std::uint64_t>(rd.integer(root["seed"], "seed", 0, kMaxSeed));
   if (root["duration"]) {
     sc.duration = rd.positive(root["duration"], "duration");
-    if (sc.duration > 1e7) rd.fail(root["duration"], "'duration' is absurdly long (more than 1e7 s)");
+    if (sc.duration > kMaxDuration) rd.fail(root["duration"], "'duration' is absurdly long (more than 1e7 s)");
   }
 }
 
@@ -118,7 +124,7 @@ void parse_monitor(const YamlReader& rd, YAML::Node root, Scenario& sc) {
   if (mo["stall_after"]) sc.monitor.stall_after = rd.positive(mo["stall_after"], "monitor.stall_after");
   if (mo["timeline_period"]) {
     sc.monitor.timeline_period = rd.positive(mo["timeline_period"], "monitor.timeline_period");
-    if (sc.monitor.timeline_period < 0.1) rd.fail(mo["timeline_period"], "'monitor.timeline_period' must be at least 0.1 s");
+    if (sc.monitor.timeline_period < kMinTimelinePeriod) rd.fail(mo["timeline_period"], "'monitor.timeline_period' must be at least 0.1 s");
   }
 }
 

@@ -63,8 +63,8 @@ struct Encounters {
       for (const StayInterval& s : hub.index().stays(cell)) {
         if (s.vehicle == self) continue;
         double a_in = s.t_in, a_out = s.t_out;
-        if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after arriving
-          a_in = std::max(a_in, hub_now);
+        if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after it was last heard from
+          a_in = std::max(a_in, std::min(hub_now, hub.silent_since(s.vehicle)));
           a_out = a_in + p.final_hold;
         }
         if (a_out < sc.lo_min || a_in > sc.hi_max) continue;
@@ -106,8 +106,8 @@ double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell
   for (const StayInterval& s : hub.index().stays(cell)) {
     if (s.vehicle == self) continue;
     double a_in = s.t_in, a_out = s.t_out;
-    if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after arriving
-      a_in = std::max(a_in, now);
+    if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after it was last heard from
+      a_in = std::max(a_in, std::min(now, hub.silent_since(s.vehicle)));
       a_out = a_in + p.final_hold;
     }
     if (a_out < lo || a_in > hi) continue;

@@ -55,8 +55,8 @@ bool whca_conflict(const Hub& hub, const WhcaParams& p, const Limits& lim, int s
   for (const StayInterval& s : hub.index().stays(q.to)) {
     if (s.vehicle == self) continue;
     double a_in = s.t_in - t_move, a_out = s.t_out;
-    if (std::isinf(a_out)) {  // final rest: it plans its next leg as soon as it arrives
-      a_in = std::max(static_cast<double>(s.t_in), now) - t_move;
+    if (std::isinf(a_out)) {  // final rest: it plans its next leg as soon as it arrives (and is heard from)
+      a_in = std::max(static_cast<double>(s.t_in), std::min(now, hub.silent_since(s.vehicle))) - t_move;
       a_out = a_in + t_move + p.final_hold;
     }
     if (a_out >= lo && a_in <= hi) return true;

@@ -9,6 +9,8 @@
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
 #include "src/app/snapshot.hpp"
+#include "src/app/bench_memory.hpp"
+#include "src/app/steady_window.hpp"
 #include "src/core/input_error.hpp"
 
 namespace hw {
@@ -33,12 +35,24 @@ int do_run(const RunArgs& a) {
   sim->set_strict(a.strict);
   Progress progress("run " + sc.planner.name, sc.duration, "s simulated", !a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_s();
+  const auto tick = [&](const Simulator& s) { progress.update(s.world().time); };
+  RunMark warm;  // the fleet's totals at the end of `warmup` (averages cover [warmup, end])
+  bool warmed = !(sc.warmup > 0);
+  const auto run_to = [&](double t) {
+    if (!warmed && t >= sc.warmup) {
+      sim->run_until(sc.warmup, tick);
+      warm = mark_run(*sim, thread_cpu_s() - cpu0);
+      warmed = true;
+    }
+    sim->run_until(t, tick);
+  };
   try {
     if (!a.snapshot.empty()) {
-      sim->run_until(snapshot_time(a.at, sc.duration), [&](const Simulator& s) { progress.update(s.world().time); });
+      run_to(snapshot_time(a.at, sc.duration));
       write_snapshot(*sim, a.snapshot);
     }
-    sim->run_until(sc.duration, [&](const Simulator& s) { progress.update(s.world().time); });
+    run_to(sc.duration);
   } catch (const SafetyAbort& e) {
     progress.finish();
     std::cerr << "highways: strict: " << e.what() << "\n";
@@ -46,13 +60,21 @@ int do_run(const RunArgs& a) {
   }
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const nlohmann::json j = run_json(*sim, wall);
+  nlohmann::json j = run_json(*sim, wall);
+  const double cpu = thread_cpu_s() - cpu0;
+  if (sc.warmup > 0) {
+    j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
+    apply_window(j, *sim, warm, cpu);
+  }
   const RunSummary s = sim->summary();
   std::printf("%s: %d vehicles on %dx%d %s, planner %s, dynamics %s, %.0f s simulated in %.2f s wall (%.0fx real time)\n",
               sc.file.c_str(), sc.vehicle_count, sc.grid_size, sc.grid_height > 0 ? sc.grid_height : sc.grid_size, sc.wrap ? "torus" : "bounded grid",
               sc.planner.name.c_str(), sc.dynamics.c_str(), s.sim_time_s, wall, wall > 0 ? s.sim_time_s / wall : 0.0);
   std::printf("  average speed %.3f cells/s, %ld missions (%.3f per s), safety violations %ld\n", s.avg_speed,
               s.missions_completed, s.throughput, s.safety.total());
+  if (sc.warmup > 0)
+    std::printf("  after the %.0f s warm-up: average speed %.3f cells/s, %ld missions (%.3f per s)\n", sc.warmup,
+                j["avg_speed"].get<double>(), j["missions_completed"].get<long>(), j["throughput"].get<double>());
   if (s.stall_events > 0) {
     int shown = 0;
     for (const StallEvent& e : sim->world().stalls) {

@@ -9,7 +9,11 @@ void add_scenario_options(CLI::App* cmd, RunOptions& o, bool with_duration) {
   cmd->add_option("--planner", o.planner, "Planner (overrides planner.name): astar, myopic, rba, fha, aha, whca");
   cmd->add_option("--dynamics", o.dynamics, "Dynamics backend (overrides dynamics): ideal, box2d");
   cmd->add_option("--vehicles", o.vehicles, "Number of vehicles with random starts (overrides vehicles.count)");
-  if (with_duration) cmd->add_option("--duration", o.duration, "Simulated time, s (overrides duration)");
+  if (with_duration) {
+    cmd->add_option("--duration", o.duration, "Simulated time, s (overrides duration)");
+    cmd->add_option("--warmup", o.warmup, "Average speed, throughput and CPU over [S, end] only (overrides warmup), s")
+        ->check(CLI::NonNegativeNumber);
+  }
   cmd->add_option("--seed", o.seed, "Random seed (overrides seed)");
   cmd->add_option("--set", o.sets, "Override any scenario key: --set dotted.key=value (repeatable)");
 }
@@ -21,6 +25,7 @@ std::vector<Override> overrides_of(const RunOptions& o) {
   if (o.vehicles >= 0) out.push_back({"vehicles.count", std::to_string(o.vehicles)});
   if (o.duration >= 0) out.push_back({"duration", std::to_string(o.duration)});
   if (o.seed >= 0) out.push_back({"seed", std::to_string(o.seed)});
+  if (o.warmup >= 0) out.push_back({"warmup", std::to_string(o.warmup)});
   for (const auto& s : o.sets) out.push_back(parse_override(s));
   return out;
 }

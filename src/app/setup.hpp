@@ -17,6 +17,7 @@ struct RunOptions {
   long vehicles = -1;                ///< --vehicles
   double duration = -1;              ///< --duration, s
   long long seed = -1;               ///< --seed
+  double warmup = -1;                ///< --warmup, s (sets `warmup`)
   std::vector<std::string> sets;     ///< --set key=value
 };
 

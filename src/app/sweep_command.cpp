@@ -19,6 +19,7 @@ struct SweepArgs {
   std::string sweep;
   std::string out;
   int jobs = 0;
+  double warmup = -1;  // --warmup, s (-1: the scenario's own)
   std::string emit;
   std::string merge;
   bool resume = false;
@@ -83,7 +84,9 @@ int do_sweep(const SweepArgs& a) {
   if (a.sweep.empty()) throw InputError("sweep", 0, 0, "give a sweep file (or --merge DIR)");
   if (a.out.empty()) throw InputError("--out", 0, 0, "--out DIR is required");
   SweepSpec spec = load_sweep(a.sweep);
-  const std::vector<SweepRun> runs = expand_sweep(spec);
+  std::vector<SweepRun> runs = expand_sweep(spec);
+  if (a.warmup >= 0)  // --warmup S: every run averages over [S, end] (the scenario key `warmup`)
+    for (SweepRun& r : runs) r.overrides.push_back({"warmup", std::to_string(a.warmup)});
   validate_sweep(spec, runs);
   if (spec.plot.series.empty()) {
     std::vector<std::string> keys;
@@ -145,6 +148,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs,-j", args->jobs, "Parallel runs (default: number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--emit-jobs", args->emit, "Write one `highways run` command per line to FILE instead of running");
   cmd->add_option("--merge", args->merge, "Collect DIR/runs/*.json into DIR/results.csv and plots");
+  cmd->add_option("--warmup", args->warmup, "Average every run over [S, end] only (sets the scenario key warmup), s")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", args->resume, "Skip runs whose JSON already exists in --out");
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
   cmd->callback([args, &exit_code] { exit_code = do_sweep(*args); });

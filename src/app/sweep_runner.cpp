@@ -10,6 +10,7 @@
 #include "src/app/bench_memory.hpp"
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
+#include "src/app/steady_window.hpp"
 #include "src/app/sweep_progress.hpp"
 
 namespace hw {
@@ -20,14 +21,21 @@ nlohmann::json run_with(const RunJob& job, const std::function<void(double)>& fr
   auto sim = make_simulator(sc);
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_s();
-  sim->run_until(sc.duration, [&](const Simulator& s) {
+  const auto progress = [&](const Simulator& s) {
     if (frac) frac(s.world().time / sc.duration);
-  });
+  };
+  RunMark warm;
+  if (sc.warmup > 0) {
+    sim->run_until(sc.warmup, progress);
+    warm = mark_run(*sim, thread_cpu_s() - cpu0);
+  }
+  sim->run_until(sc.duration, progress);
   const double cpu = thread_cpu_s() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = run_json(*sim, wall);
   j["cpu_time_s"] = cpu;  // CPU time of this run's thread, s
   j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
+  if (sc.warmup > 0) apply_window(j, *sim, warm, cpu);
   if (!job.json_out.empty()) write_file_atomic(job.json_out, j.dump(2) + "\n");
   return j;
 }

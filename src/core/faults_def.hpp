@@ -33,6 +33,12 @@ struct RogueDef {
   double brake_fraction = kDefaultBrakeFraction;  ///< no_brakes: deceleration limit as a fraction of u-bar, in [0, 1)
 };
 
+/// What the hub, and so the planners, still get from a failed vehicle (`faults.visibility`).
+enum class FailureVisibility : std::uint8_t {
+  Silent,   ///< it sends nothing: its reservations and last published trajectory stay exactly as published (paper)
+  Visible,  ///< it is still heard: its held-up trajectory is re-timed from now and its final rest re-anchored at now
+};
+
 /// All injected faults; the defaults inject nothing.
 struct FaultsDef {
   std::vector<FailureDef> failures;   ///< `faults.failures`: scheduled failures
@@ -40,6 +46,9 @@ struct FaultsDef {
   double random_duration = 10.0;      ///< `faults.random_failures.duration`: s (infinity = permanent)
   int every_missions = 0;             ///< `faults.inactive_every.missions`: inactive after every N-th mission (0 = off)
   double every_duration = 10.0;       ///< `faults.inactive_every.duration`: s
+  bool every_random = false;          ///< `faults.inactive_every.at: random`: once per N-mission cycle, at a moment drawn
+                                      ///< uniformly over N * duration s from the cycle's start (`after`: at its end)
+  FailureVisibility visibility = FailureVisibility::Silent;  ///< `faults.visibility`: silent (default) or visible
   int hub_delay_rounds = 0;           ///< `faults.hub_delay_rounds`: grants answered this many hub rounds late
   double lost_grant = 0.0;            ///< `faults.lost_grant`: probability that a grant reply is lost
   double lost_release = 0.0;          ///< `faults.lost_release`: probability that a release message is lost

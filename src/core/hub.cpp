@@ -13,7 +13,8 @@ Hub::Hub(const Grid& grid, int vehicles)
       index_(grid.cells(), vehicles),
       occupant_(grid.cells(), -1),
       occupant_cells_(vehicles, -1),
-      congestion_(grid.cells(), 0.0) {}
+      congestion_(grid.cells(), 0.0),
+      silent_since_(vehicles, std::numeric_limits<double>::infinity()) {}
 
 int Hub::request(int v, std::span<const int> path) {
   int held = 0;

@@ -1,6 +1,7 @@
 #pragma once
 /// \file The central hub: a blackboard of cell reservations and published trajectories. It only stores,
 /// grants and releases; vehicles talk to it in one fixed order (their index order).
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -52,6 +53,12 @@ class Hub {
   /// Mutable congestion levels (the simulator integrates them).
   std::span<double> congestion_mut() { return congestion_; }
 
+  /// Time since which vehicle v has sent nothing (a silent failure), s; +infinity while it talks to the hub. Planners
+  /// take a final rest to last until now only for vehicles they still hear from.
+  double silent_since(int v) const { return silent_since_[v]; }
+  /// Records that vehicle v fell silent at time t, s (+infinity: it talks again).
+  void set_silent_since(int v, double t) { silent_since_[v] = t; }
+
   /// Simulation time of the current hub round, s.
   double now() const { return now_; }
   /// Sets the time of the current hub round, s.
@@ -66,6 +73,7 @@ class Hub {
   std::vector<int> occupant_;
   std::vector<int> occupant_cells_;
   std::vector<double> congestion_;
+  std::vector<double> silent_since_;
   double now_ = 0.0;
   std::uint64_t version_ = 0;
 };

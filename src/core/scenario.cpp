@@ -17,7 +17,7 @@ namespace hw {
 namespace {
 
 const std::set<std::string> kTopKeys = {"grid", "vehicles", "limits", "hub", "physics", "dynamics", "planner",
-                                        "seed", "duration", "outputs", "map", "missions", "faults", "monitor"};
+                                        "seed", "duration", "warmup", "outputs", "map", "missions", "faults", "monitor"};
 
 /// Reads every section of the scenario `root`, in an order where each section finds what it depends on.
 Scenario parse_root(YAML::Node root, const YamlReader& rd, const PlannerCatalog& planners) {

@@ -71,6 +71,7 @@ struct Scenario {
   PlannerDef planner;                ///< planner choice
   std::uint64_t seed = 1;            ///< random seed
   double duration = 200.0;           ///< simulated time, s
+  double warmup = 0.0;               ///< `warmup`: averages (speed, throughput, CPU per s) start after it, s
   std::string json_out;              ///< outputs.json: where to write the run JSON ("" = none)
   FaultsDef faults;                  ///< injected faults (`faults:`)
   MonitorDef monitor;                ///< run monitor settings (`monitor:`)

@@ -59,9 +59,15 @@ void parse_faults(const YamlReader& rd, YAML::Node root, Scenario& sc) {
   if (!f) return;
   rd.require_map(f, "faults");
   rd.check_keys(f, {"failures", "random_failures", "inactive_every", "hub_delay_rounds", "lost_grant", "lost_release",
-                     "rogue"},
+                    "rogue", "visibility"},
                 "'faults'");
   FaultsDef& fd = sc.faults;
+  if (f["visibility"]) {
+    const std::string vis = rd.string(f["visibility"], "faults.visibility");
+    if (vis != "silent" && vis != "visible")
+      rd.fail(f["visibility"], "'faults.visibility' = " + vis + " is not one of: silent, visible");
+    fd.visibility = vis == "silent" ? FailureVisibility::Silent : FailureVisibility::Visible;
+  }
   if (const YAML::Node list = f["failures"]) {
     if (!list.IsSequence()) rd.fail(list, "'faults.failures' must be a list of {vehicle, at, duration}");
     for (std::size_t k = 0; k < list.size(); ++k) {
@@ -89,9 +95,15 @@ void parse_faults(const YamlReader& rd, YAML::Node root, Scenario& sc) {
   }
   if (const YAML::Node ie = f["inactive_every"]) {
     rd.require_map(ie, "faults.inactive_every");
-    rd.check_keys(ie, {"missions", "duration"}, "'faults.inactive_every'");
+    rd.check_keys(ie, {"missions", "duration", "at"}, "'faults.inactive_every'");
     if (ie["missions"]) fd.every_missions = static_cast<int>(rd.integer(ie["missions"], "faults.inactive_every.missions", 0, 1000000));
     if (ie["duration"]) fd.every_duration = rd.positive(ie["duration"], "faults.inactive_every.duration");
+    if (ie["at"]) {
+      const std::string at = rd.string(ie["at"], "faults.inactive_every.at");
+      if (at != "after" && at != "random")
+        rd.fail(ie["at"], "'faults.inactive_every.at' = " + at + " is not one of: after, random");
+      fd.every_random = at == "random";
+    }
   }
   if (const YAML::Node list = f["rogue"]) parse_rogue(rd, list, sc);
   if (f["hub_delay_rounds"]) fd.hub_delay_rounds = static_cast<int>(rd.integer(f["hub_delay_rounds"], "faults.hub_delay_rounds", 0, 1000));

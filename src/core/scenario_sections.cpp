@@ -114,6 +114,11 @@ void parse_run(const YamlReader& rd, YAML::Node root, Scenario& sc) {
     sc.duration = rd.positive(root["duration"], "duration");
     if (sc.duration > kMaxDuration) rd.fail(root["duration"], "'duration' is absurdly long (more than 1e7 s)");
   }
+  if (root["warmup"]) {
+    sc.warmup = rd.number(root["warmup"], "warmup");
+    if (sc.warmup < 0 || sc.warmup >= sc.duration)
+      rd.fail(root["warmup"], "'warmup' must be in [0, duration) s (duration is " + std::to_string(sc.duration) + " s)");
+  }
 }
 
 void parse_monitor(const YamlReader& rd, YAML::Node root, Scenario& sc) {

@@ -26,7 +26,7 @@ void parse_dynamics(const YamlReader& rd, YAML::Node root, Scenario& sc);
 /// when the planner is made.
 void parse_planner(const YamlReader& rd, YAML::Node root, const PlannerCatalog& planners, Scenario& sc);
 
-/// Reads `seed:` and `duration:` (s).
+/// Reads `seed:`, `duration:` and `warmup:` (s).
 void parse_run(const YamlReader& rd, YAML::Node root, Scenario& sc);
 
 /// Reads `monitor:` (stall_after, timeline_period, s) into `sc.monitor`.

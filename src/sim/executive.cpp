@@ -71,6 +71,7 @@ bool wants_plan(const SimModel& m, const WorldState& w, int v) {
 void refresh_estimate(const SimModel& m, WorldState& w, int v) {
   const VehicleRuntime& r = w.vehicles[v];
   if (r.mode != Mode::Moving || w.states[v].v != 0.0 || r.leg.size() < 2) return;
+  if (!r.active && m.sc.faults.visibility == FailureVisibility::Silent) return;  // silent: nothing is sent for it
   const int n = static_cast<int>(r.leg.size()) - 1;
   const int done = std::clamp(static_cast<int>(std::lround(n - along_to_w(m, w, v))), 0, n);  // cells of the leg
   const std::size_t k = r.k + done;

@@ -24,7 +24,8 @@ bool wants_plan(const SimModel& m, const WorldState& w, int v);
 
 /// A held-up vehicle (at rest inside a leg) falls behind its published times, and planners that predict
 /// encounters (AHA) would no longer see it: re-publishes the rest of its trajectory timed from now when it is
-/// more than kLateRepublish behind. The executed trajectory is untouched.
+/// more than kLateRepublish behind. The executed trajectory is untouched. Not done for a failed vehicle under
+/// silent failures (`faults.visibility: silent`): nothing is sent on its behalf.
 void refresh_estimate(const SimModel& m, WorldState& w, int v);
 
 /// An early round of iterative planning: publishes the result so the others see it; executes nothing.

@@ -9,14 +9,20 @@
 
 namespace hw {
 
-/// Fails vehicle v for `duration` s (infinity: for good), unless it is failed already.
-void fail_vehicle(WorldState& w, int v, double duration);
+/// Fails vehicle v for `duration` s (infinity: for good), unless it is failed already. Under silent failures
+/// (`faults.visibility`) the hub stops hearing from it (Hub::silent_since).
+void fail_vehicle(const SimModel& m, WorldState& w, int v, double duration);
+
+/// Time 0: draws each vehicle's first failure moment under `faults.inactive_every.at: random`.
+void start_faults(const SimModel& m, WorldState& w);
 
 /// Start of a hub round: fires scheduled failures due in this round, brings back vehicles whose failure is over
 /// and draws random failures (`faults.random_failures`).
 void update_faults(const SimModel& m, WorldState& w);
 
-/// `faults.inactive_every`: fails vehicle v after every N-th mission (call when a mission was completed).
+/// `faults.inactive_every`: call when vehicle v completed a mission. With `at: after`, fails it after every N-th
+/// mission; with `at: random`, ends its N-mission cycle (failing it now if the cycle's failure has not come yet) and
+/// draws the next cycle's failure moment.
 void fail_after_mission_if_due(const SimModel& m, WorldState& w, int v);
 
 /// The late hub answers, in arrival order, every pending request whose delay is over.

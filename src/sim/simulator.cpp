@@ -34,6 +34,7 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<Planner> planner,
   goals_.resize(n);
   occupant_cells_.assign(n, -1);
   place_vehicles(model_, w_);
+  start_faults(model_, w_);
   for (int v = 0; v < n; ++v) {
     const VehicleState& s = w_.states[v];
     const int c = grid_.index(grid_.cell_at(s.x, s.y));

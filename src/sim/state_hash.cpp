@@ -49,6 +49,8 @@ void add_runtime(StateHasher& h, const VehicleRuntime& r) {
   h.add(r.active);
   h.add(r.inactive_until);
   h.add(r.failures);
+  h.add(r.cycle_start_missions);
+  h.add(r.cycle_fail_at);
   h.add(r.active_time);
   h.add(r.active_distance);
   h.add(r.best_distance);
@@ -78,6 +80,7 @@ void add_hub(StateHasher& h, const Hub& hub) {
   for (int v = 0; v < n; ++v) {
     h.add_all(hub.reserved(v));
     add_trajectory(h, hub.trajectory(v));
+    h.add(hub.silent_since(v));
   }
   const int cells = hub.grid().cells();
   add_index(h, hub.index(), cells);

@@ -3,6 +3,7 @@
 /// reservations and published trajectories, RNG streams, fault queue, safety counts, stalls and timeline. The
 /// dynamics backend keeps its own internal state (e.g. Box2D bodies) and hashes it itself (Dynamics::hash_state).
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "src/core/faults_def.hpp"
@@ -45,6 +46,9 @@ struct VehicleRuntime {
   bool active = true;           ///< false while failed: no hub traffic, stops inside its reservation
   double inactive_until = 0.0;  ///< while failed: time it comes back, s (infinity = never)
   long failures = 0;            ///< times this vehicle failed
+  int cycle_start_missions = 0; ///< `inactive_every.at: random`: missions completed when its current cycle began
+  double cycle_fail_at = std::numeric_limits<double>::infinity();  ///< ... and that cycle's failure moment, s
+                                                                   ///< (infinity: none pending)
   double active_time = 0.0;     ///< time spent active, s
   double active_distance = 0.0; ///< distance travelled while active, cells
   int best_distance = 0;        ///< stall detector: closest Manhattan distance to the target so far, cells

@@ -173,4 +173,24 @@ INSTANTIATE_TEST_SUITE_P(Kinds, StrictRogue,
                            return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
                          });
 
+TEST(RunCommand, WarmupAveragesOverTheWindowAfterIt) {
+  const auto dir = test::temp_dir("warmup");
+  test::write(dir / "s.yaml", kSmall);
+  const std::string s = (dir / "s.yaml").string();
+  // The same run to 15 s (the warm-up) and to 30 s: the window's missions are the difference.
+  ASSERT_EQ(test::highways("run " + s + " --quiet --duration 15 --json " + (dir / "a.json").string()).code, 0);
+  const auto r = test::highways("run " + s + " --quiet --warmup 15 --json " + (dir / "b.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("after the 15 s warm-up"), std::string::npos) << r.out;
+  const auto a = nlohmann::json::parse(test::slurp(dir / "a.json"));
+  const auto b = nlohmann::json::parse(test::slurp(dir / "b.json"));
+  EXPECT_DOUBLE_EQ(b["warmup_s"].get<double>(), 15.0);
+  const long whole = b["whole_run"]["missions_completed"].get<long>();
+  const long window = b["missions_completed"].get<long>();
+  EXPECT_EQ(window, whole - a["missions_completed"].get<long>());
+  EXPECT_GT(window, 0);
+  EXPECT_NEAR(b["throughput"].get<double>(), window / 15.0, 1e-12);
+  EXPECT_NE(b["avg_speed"].get<double>(), b["whole_run"]["avg_speed"].get<double>());
+}
+
 }  // namespace hw

@@ -117,6 +117,27 @@ TEST(AhaPlanner, CrossingsCostDeltaSAndBlocksDeltaBlock) {
   EXPECT_EQ(aha_encounter_cost(hub, p, 0, g.index({8, 8}), Decision::Rot, Decision::E, 4.5, 5.5), 7.0);
 }
 
+TEST(AhaPlanner, AFinalRestLastsUntilNowOnlyForVehiclesStillHeardFrom) {
+  const Grid g(24, true);
+  Hub hub(g, 3);
+  hub.publish(2, straight(g, {{10, 8}, Orient::H}, Decision::E, 0, 0.0));  // parked in (10, 8) since t = 0
+  AhaParams p;
+  p.delta_block = 7.0;
+  hub.set_now(20.0);
+  const int cell = g.index({10, 8});
+  // Heard from: its rest is taken to last from now for final_hold (2 s).
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, cell, Decision::E, Decision::E, 20.5, 21.5), 7.0);
+  // Silent since t = 1 s (a failed vehicle under faults.visibility: silent): the rest is priced as published,
+  // [1, 1 + final_hold] s, and is over long before now.
+  hub.set_silent_since(2, 1.0);
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, cell, Decision::E, Decision::E, 20.5, 21.5), 0.0);
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, cell, Decision::E, Decision::E, 2.0, 2.5), 7.0);
+  // Silent since 19.5 s, i.e. resting when it was last heard from: priced from then.
+  hub.set_silent_since(2, 19.5);
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, cell, Decision::E, Decision::E, 20.5, 21.5), 7.0);
+  EXPECT_EQ(aha_encounter_cost(hub, p, 0, cell, Decision::E, Decision::E, 22.5, 23.0), 0.0);
+}
+
 TEST(AhaPlanner, FollowingIsFreeWithDeltaZero) {
   const Grid g(24, true);
   Hub hub(g, 2);
@@ -161,6 +182,7 @@ TEST(AhaPlanner, CachedStaysPlanExactlyLikeTheDirectPricing) {
     spec.goal = g.cell(static_cast<int>(rng.below(g.cells())));
     plain.search(g, lim, spec, Free{}, sr);
     hub.publish(v, make_trajectory(g, s, 8.0 * rng.uniform() - 4.0, sr.decisions, sr.waits, lim));
+    if (v % 4 == 0) hub.set_silent_since(v, 3.0 * rng.uniform());  // some fell silent (failed): rests as published
   }
   AhaParams p;
   p.delta_h = 7.3;
@@ -175,7 +197,8 @@ TEST(AhaPlanner, CachedStaysPlanExactlyLikeTheDirectPricing) {
   for (int k = 0; k < 150; ++k) {
     PlanRequest r = request(0, {g.cell(static_cast<int>(rng.below(g.cells()))), rng.below(2) ? Orient::V : Orient::H},
                             g.cell(static_cast<int>(rng.below(g.cells()))));
-    r.now = 3.0 * rng.uniform();
+    // Half the plans come late, when many trajectories have ended: live vehicles rest from now, silent ones not.
+    r.now = k % 2 == 0 ? 3.0 * rng.uniform() : 8.0 + 12.0 * rng.uniform();
     r.cost_scale = k % 5 == 0 ? 0.5 : 1.0;
     hub.set_now(r.now);
     const PlanResult got = aha.plan(r, hub);

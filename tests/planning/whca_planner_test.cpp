@@ -160,3 +160,23 @@ TEST(WhcaPlanner, CutAtFirstBreakPointAfterPeriod) {
 }
 
 }  // namespace hw
+
+namespace hw {
+
+TEST(WhcaPlanner, AFinalRestBlocksUntilNowOnlyForVehiclesStillHeardFrom) {
+  const Grid g(24, true);
+  Hub hub(g, 3);
+  const Limits lim;
+  hub.publish(2, make_trajectory(g, {{10, 8}, Orient::H}, 0.0, {}, {}, lim));  // parked in (10, 8) since t = 0
+  const WhcaParams p;
+  StepQuery q;
+  q.from = q.to = g.index({10, 8});
+  q.d = Decision::Wait;
+  q.t0 = 1.5;  // beyond reserved_hold: only the published trajectory counts
+  q.t1 = 2.0;
+  EXPECT_TRUE(whca_conflict(hub, p, lim, 0, 20.0, q)) << "a vehicle still heard from rests from now on";
+  hub.set_silent_since(2, 1.0);  // silent failure at 1 s: its rest is taken as published, [0, 1 + final_hold]
+  EXPECT_FALSE(whca_conflict(hub, p, lim, 0, 20.0, q));
+}
+
+}  // namespace hw

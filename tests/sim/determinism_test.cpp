@@ -74,18 +74,18 @@ struct Recorded {
 
 // Recorded final-state hashes of kFaultyFleet (see the file comment for re-recording).
 constexpr Recorded kFleetHashes[] = {
-    {"astar", "ideal", 0x2c652b67be1c0960ull},
-    {"astar", "box2d", 0xa8c1e38208b383eaull},
-    {"myopic", "ideal", 0xe9cb1d97a7557517ull},
-    {"myopic", "box2d", 0x56c789bd5cb80f8cull},
-    {"rba", "ideal", 0xca89073f67e3b8a9ull},
-    {"rba", "box2d", 0x1080ced150448c4dull},
-    {"fha", "ideal", 0x93f889ad4906852aull},
-    {"fha", "box2d", 0xd404942888fc1acfull},
-    {"aha", "ideal", 0x6fdc03e955abc7d7ull},
-    {"aha", "box2d", 0x30da6190d84eefd8ull},
-    {"whca", "ideal", 0x298f6bb728c15607ull},
-    {"whca", "box2d", 0xf0dc56c947484373ull},
+    {"astar", "ideal", 0xed69089ec68f0d7bull},
+    {"astar", "box2d", 0x68fd3cca887d3758ull},
+    {"myopic", "ideal", 0x8b04ccb620cc8e01ull},
+    {"myopic", "box2d", 0x7191f8074a021d12ull},
+    {"rba", "ideal", 0xdd9bec06a74d67f1ull},
+    {"rba", "box2d", 0x39272c7ed264557eull},
+    {"fha", "ideal", 0xdab70536edf50a69ull},
+    {"fha", "box2d", 0xe5b562e00457a953ull},
+    {"aha", "ideal", 0x235bd5465c68f66aull},
+    {"aha", "box2d", 0xbcab188be3945325ull},
+    {"whca", "ideal", 0xdb144ed156e2b14aull},
+    {"whca", "box2d", 0x2a98d2c0794792f4ull},
 };
 
 struct FleetRun {
@@ -134,8 +134,9 @@ TEST(Determinism, SameRunSameHash) {
 TEST(Determinism, FinalStateHashesToTheRecordedValue) {
   // Re-recorded when state_hash grew to cover the whole WorldState and the backend's state (the run itself did not
   // change: the old subset of fields still hashes to the old value 0xac0de551324294c0), and again when it grew to
-  // cover the space-time index in its stored order (the run itself did not change).
-  constexpr std::uint64_t kRecorded = 0xdee472963316fba9ull;
+  // cover the space-time index in its stored order, and again when it grew to cover Hub::silent_since and the
+  // inactive_every cycle state (the run itself did not change).
+  constexpr std::uint64_t kRecorded = 0x494210737fa995c1ull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: %s\n", hex(h).c_str());
   EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
@@ -163,8 +164,8 @@ constexpr double kKivaSeconds = 10.0;
 
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0x76276748d5485dceull},
-    {"aha", "box2d", 0xb336ea0be826781cull},
+    {"aha", "ideal", 0xe7c1de30fd7f1b22ull},
+    {"aha", "box2d", 0xfb87e13012a8e7c4ull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -141,10 +141,10 @@ TEST(FaultModel, FailingAFailedVehicleChangesNothing) {
   auto sim = lossy_fleet("{lost_grant: 0.5}");
   WorldState w = sim->world();
   w.time = 2.0;
-  fail_vehicle(w, 1, 3.0);
+  fail_vehicle(sim->model(), w, 1, 3.0);
   EXPECT_FALSE(w.vehicles[1].active);
   EXPECT_EQ(w.vehicles[1].inactive_until, 5.0);
-  fail_vehicle(w, 1, 100.0);
+  fail_vehicle(sim->model(), w, 1, 100.0);
   EXPECT_EQ(w.vehicles[1].inactive_until, 5.0);
   EXPECT_EQ(w.vehicles[1].failures, 1);
   EXPECT_EQ(w.faults_injected, 1);
@@ -371,5 +371,82 @@ INSTANTIATE_TEST_SUITE_P(Kinds, ShippedRogueScenario,
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
                          });
+
+}  // namespace hw
+
+namespace hw {
+namespace {
+
+/// One vehicle driving 14 cells east on an empty torus, failing for good at 3 s (mid-leg), with the given
+/// visibility.
+std::unique_ptr<Simulator> failing_driver(const std::string& visibility) {
+  return test::sim_from_yaml(
+      "grid: {size: 20}\ndynamics: ideal\nplanner: {name: aha}\nseed: 1\nduration: 30\n"
+      "vehicles:\n  list:\n    - {start: [2, 5], heading: H, targets: [[16, 5]]}\n    - {start: [9, 12], heading: V, "
+      "targets: [[9, 12]]}\n"
+      "faults: {visibility: " + visibility + ", failures: [{vehicle: 0, at: 3, duration: .inf}]}\n");
+}
+
+}  // namespace
+
+TEST(SilentFailures, TheHubKeepsTheLastPublishedTrajectoryExactlyAsPublished) {
+  auto sim = failing_driver("silent");
+  sim->run_until(3.05);  // the failure fired in the round at 3 s
+  ASSERT_FALSE(sim->world().vehicles[0].active);
+  ASSERT_EQ(sim->world().vehicles[0].mode, Mode::Moving) << "the test needs a vehicle that fails mid-leg";
+  const Trajectory before = sim->world().hub.trajectory(0);
+  const std::vector<int> held(sim->world().hub.reserved(0).begin(), sim->world().hub.reserved(0).end());
+  sim->run_until(20.0);
+  const Trajectory& after = sim->world().hub.trajectory(0);
+  ASSERT_EQ(after.steps.size(), before.steps.size());
+  for (std::size_t k = 0; k < after.steps.size(); ++k) EXPECT_EQ(after.steps[k].t, before.steps[k].t) << "step " << k;
+  EXPECT_EQ(std::vector<int>(sim->world().hub.reserved(0).begin(), sim->world().hub.reserved(0).end()), held)
+      << "the hub must keep a silent vehicle's reservations (safety)";
+  EXPECT_DOUBLE_EQ(sim->world().hub.silent_since(0), 3.0);
+  EXPECT_TRUE(std::isinf(sim->world().hub.silent_since(1)));
+}
+
+TEST(SilentFailures, AVisibleFailedVehicleIsRetimedFromNow) {
+  auto sim = failing_driver("visible");
+  sim->run_until(3.05);
+  ASSERT_FALSE(sim->world().vehicles[0].active);
+  const double first_before = sim->world().hub.trajectory(0).steps.front().t;
+  sim->run_until(20.0);
+  EXPECT_GT(sim->world().hub.trajectory(0).steps.front().t, first_before + 10.0)
+      << "under visible failures the held-up trajectory is re-published timed from now";
+  EXPECT_TRUE(std::isinf(sim->world().hub.silent_since(0)));
+}
+
+TEST(SilentFailures, ARecoveredVehicleIsHeardAgain) {
+  auto sim = test::sim_from_yaml(
+      "grid: {size: 20}\ndynamics: ideal\nseed: 1\nduration: 30\nvehicles: {count: 6}\n"
+      "faults: {failures: [{vehicle: 2, at: 3, duration: 4}]}\n");
+  sim->run_until(5.0);
+  EXPECT_DOUBLE_EQ(sim->world().hub.silent_since(2), 3.0);
+  sim->run_until(8.0);
+  EXPECT_TRUE(sim->world().vehicles[2].active);
+  EXPECT_TRUE(std::isinf(sim->world().hub.silent_since(2)));
+}
+
+TEST(InactiveEvery, AtRandomFailsEveryVehicleOncePerCycle) {
+  // Cycles of 3 missions, failures of 2 s: the first cycle's failure comes within 3 x 2 s of the start (or when
+  // the cycle ends, if sooner), so by 6.1 s every vehicle has failed once, whatever its missions.
+  const std::string base =
+      "grid: {size: 12}\ndynamics: ideal\nplanner: {name: aha}\nseed: 4\nduration: 200\nvehicles: {count: 10}\n";
+  auto sim = test::sim_from_yaml(base + "faults: {inactive_every: {missions: 3, duration: 2, at: random}}\n");
+  sim->run_until(6.1);
+  for (int v = 0; v < 10; ++v) EXPECT_EQ(sim->world().vehicles[v].failures, 1) << "vehicle " << v;
+  sim->run_until(200.0);
+  for (int v = 0; v < 10; ++v) {
+    const VehicleRuntime& r = sim->world().vehicles[v];
+    ASSERT_GE(r.missions, 6) << "vehicle " << v;
+    EXPECT_GE(r.failures, r.missions / 3) << "vehicle " << v << ": one failure per completed cycle";
+    EXPECT_LE(r.failures, r.missions / 3 + 1) << "vehicle " << v << ": at most one in the open cycle";
+  }
+  // With `at: after` a failure only follows every 3rd mission: at 6.1 s nobody has done 3 missions yet.
+  auto after = test::sim_from_yaml(base + "faults: {inactive_every: {missions: 3, duration: 2}}\n");
+  after->run_until(6.1);
+  for (int v = 0; v < 10; ++v) EXPECT_EQ(after->world().vehicles[v].failures, after->world().vehicles[v].missions / 3);
+}
 
 }  // namespace hw

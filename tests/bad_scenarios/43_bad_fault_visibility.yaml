@@ -1,0 +1,3 @@
+grid: {size: 10}
+vehicles: {count: 3}
+faults: {visibility: hidden}

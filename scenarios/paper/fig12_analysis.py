@@ -126,8 +126,8 @@ def table(nofault_csv, faults_csv, faults_ca_csv, by_density):
             m, h, k = ci(xs)
             cellstr.append(f"{m:.4f} ± {h:.4f}")
         print(f"| {n} | " + " | ".join(cellstr) + " |")
-    print("\nPaired per-seed differences (cells/s, mean ± 95 % CI, n = %d). loss = no faults − faults (both without"
-          " CA); gain = (faults + CA) − faults; recovered = gain / loss.\n" % len(seeds))
+    print(f"\nPaired per-seed differences (cells/s, mean ± 95 % CI, n = {len(seeds)}). loss = no faults − faults (both"
+          " without CA); gain = (faults + CA) − faults; recovered = gain / loss.\n")
     print("| vehicles | visibility | loss | gain from CA | recovered | CA recovers most of the loss? |")
     print("|---|---|---|---|---|---|")
     for n in densities:

@@ -11,16 +11,4 @@ std::optional<DiscreteState> transition(const Grid& grid, DiscreteState s, Decis
   return DiscreteState{n, s.r};
 }
 
-std::string_view decision_name(Decision d) {
-  switch (d) {
-    case Decision::N: return "N";
-    case Decision::S: return "S";
-    case Decision::E: return "E";
-    case Decision::W: return "W";
-    case Decision::Rot: return "Rot";
-    case Decision::Wait: return "Wait";
-  }
-  return "?";
-}
-
 }  // namespace hw

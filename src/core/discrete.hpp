@@ -2,7 +2,6 @@
 /// \file Discrete vehicle model: states sigma = (cell, R), decisions D and the transition function F.
 #include <cstdint>
 #include <optional>
-#include <string_view>
 
 #include "src/core/grid.hpp"
 
@@ -29,8 +28,6 @@ struct DiscreteState {
 constexpr bool is_move(Decision d) { return d <= Decision::W; }
 /// Direction of a move decision (d must be a move).
 constexpr Dir move_dir(Decision d) { return static_cast<Dir>(static_cast<int>(d)); }
-/// Move decision of a direction.
-constexpr Decision move_decision(Dir d) { return static_cast<Decision>(static_cast<int>(d)); }
 /// The other orientation.
 constexpr Orient toggled(Orient r) { return r == Orient::H ? Orient::V : Orient::H; }
 
@@ -42,8 +39,5 @@ constexpr bool allowed(Orient r, Decision d) {
 
 /// Transition F(sigma, d); empty if d is not allowed or leads off a bounded grid / into an obstacle.
 std::optional<DiscreteState> transition(const Grid& grid, DiscreteState s, Decision d);
-
-/// One-letter name of a decision ("N", "S", "E", "W", "Rot", "Wait").
-std::string_view decision_name(Decision d);
 
 }  // namespace hw

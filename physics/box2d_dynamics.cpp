@@ -7,8 +7,10 @@
 #include <cmath>
 
 #include "physics/box2d_contacts.hpp"
+#include "physics/box2d_mismatch.hpp"
 #include "physics/ideal_dynamics.hpp"
 #include "src/core/input_error.hpp"
+#include "src/core/rng.hpp"
 
 namespace hw {
 namespace {
@@ -27,7 +29,16 @@ constexpr float kFriction = 0.3f;         // between vehicles (only matters once
 constexpr double kSleepPosTol = 2e-5;  // position error per axis, cells; heading error, rad
 constexpr double kSleepVelTol = 1e-4;  // speed per axis, cells/s; rotational speed, rad/s (= the report deadband)
 
+constexpr std::uint64_t kNoiseSalt = 0x0A15E5E7502ull;  // sensor-noise stream seed = scenario seed ^ this
+
 double deadband(double v) { return std::abs(v) < kReportDeadband ? 0.0 : v; }
+
+/// Standard normal draw (Box-Muller, one of the pair), deterministic on every platform.
+double gaussian(Rng& rng) {
+  const double u1 = 1.0 - rng.uniform();  // (0, 1]
+  const double u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
 
 /// Grid::delta without fmod, for coordinates in [0, L) (|b - a| < L): the controller calls it 4x per vehicle-step.
 struct FastDelta {
@@ -46,7 +57,8 @@ struct FastDelta {
 }  // namespace
 
 const std::vector<ParamSpec>& box2d_param_specs() {
-  static const std::vector<ParamSpec> specs = {
+  static const std::vector<ParamSpec> specs = [] {
+    std::vector<ParamSpec> out = {
       {"pos_gain", 400.0, 0.0, 1e6, "kp: feedback on the position error along each axis, 1/s^2 (default 4e-2/dt^2)"},
       {"vel_gain", 40.0, 0.0, 1e4, "kd: feedback on the velocity error along each axis, 1/s (default 0.4/dt)"},
       {"heading_gain", 400.0, 0.0, 1e6, "feedback on the heading error, 1/s^2 (default 4e-2/dt^2)"},
@@ -57,7 +69,10 @@ const std::vector<ParamSpec>& box2d_param_specs() {
       {"position_iterations", 3.0, 1.0, 100.0, "Box2D position solver iterations per step"},
       {"sleep", 1.0, 0.0, 1.0,
        "1: a vehicle resting on its goal sleeps (Box2D skips it) until a new goal or a touch wakes it; 0: never"},
-  };
+    };
+    for (const ParamSpec& m : mismatch_param_specs()) out.push_back(m);
+    return out;
+  }();
   return specs;
 }
 
@@ -88,6 +103,15 @@ struct TrackState {
   double cth = 0.0;     // the same for the heading, rad/s
 };
 
+/// Per-vehicle state of the model mismatch (only allocated when some vehicle is not nominal).
+struct MismatchState {
+  Mismatch m;                       // how this body differs from the controller's model
+  double mass = 0.0;                // the controller's (nominal) mass, kg
+  double inertia = 0.0;             // the controller's (nominal) rotational inertia, kg cell^2
+  std::vector<float> pending;       // delayed commands, 3 per step (Fx, Fy, torque), oldest at `head`
+  std::size_t head = 0;             // index (in commands) of the oldest pending command
+};
+
 struct Box2dDynamics::Impl {
   DynamicsDef def;
   TrackingGains gains;
@@ -100,11 +124,21 @@ struct Box2dDynamics::Impl {
   std::vector<TrackState> track;
   bool sleep = true;     // vehicles resting on their goal may sleep (parameter "sleep")
   bool stepped = false;  // the world has been stepped since reset (its contact pairs exist)
+  ParamSet params;                 // the backend's parameters (mismatch keys are resolved per vehicle at reset)
+  std::vector<MismatchState> mis;  // per vehicle; empty when every body is nominal (the unchanged code path)
+  bool noise = false;              // some vehicle reads a noisy pose
+  Rng noise_rng;                   // the sensor-noise stream (seeded from the scenario seed at reset)
 };
 
 Box2dDynamics::Box2dDynamics(const DynamicsDef& def, const ParamSet& params) : impl_(std::make_unique<Impl>()) {
   const auto& sp = box2d_param_specs();
-  params.check_known(sp, "'physics' for the box2d backend");
+  {
+    std::vector<ParamSpec> known = sp;
+    for (const ParamSpec& s : mismatch_spread_specs()) known.push_back(s);
+    params.check_known(known, "'physics' for the box2d backend");
+  }
+  check_mismatch(params);
+  impl_->params = params;
   impl_->def = def;
   TrackingGains& g = impl_->gains;
   // Defaults scale with the step so that the discrete closed loop keeps the same poles per step (0.87, 0.69)
@@ -146,6 +180,22 @@ void Box2dDynamics::reset(std::span<const VehicleState> initial) {
   m.bodies.clear();
   m.track.clear();
   m.stepped = false;
+  m.mis.clear();
+  m.noise = false;
+  {
+    std::vector<Mismatch> all = resolve_mismatch(m.params, static_cast<int>(initial.size()), m.def.seed);
+    bool any = false;
+    for (const Mismatch& x : all) any = any || !x.nominal();
+    if (any) {
+      m.mis.resize(all.size());
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        m.mis[i].m = all[i];
+        m.mis[i].pending.assign(3 * static_cast<std::size_t>(all[i].delay_steps), 0.0f);
+        m.noise = m.noise || all[i].position_noise > 0.0 || all[i].heading_noise > 0.0;
+      }
+    }
+    m.noise_rng = Rng(m.def.seed ^ kNoiseSalt);
+  }
   const double skin = b2_polygonRadius;  // Box2D inflates polygons by this: shrink the core box by it
   // The skinned box is the footprint with rounded corners: its AABB half-side never exceeds the half-diagonal.
   m.contacts = std::make_unique<Box2dContactMonitor>(m.def.grid, m.def.footprint.half_diagonal());
@@ -193,8 +243,21 @@ void Box2dDynamics::reset(std::span<const VehicleState> initial) {
     bd.allowSleep = false;
     bd.awake = true;
     bd.userData.pointer = i;
+    if (!m.mis.empty()) {
+      bd.linearDamping = static_cast<float>(m.mis[i].m.linear_damping);
+      bd.angularDamping = static_cast<float>(m.mis[i].m.angular_damping);
+    }
     b2Body* b = m.world->CreateBody(&bd);
-    b->CreateFixture(&fd);
+    if (m.mis.empty()) {
+      b->CreateFixture(&fd);
+    } else {
+      b2FixtureDef heavy = fd;
+      heavy.density = static_cast<float>(kDensity * m.mis[i].m.mass_scale);
+      b->CreateFixture(&heavy);
+      // The controller's model: the nominal body (density kDensity).
+      m.mis[i].mass = b->GetMass() / m.mis[i].m.mass_scale;
+      m.mis[i].inertia = b->GetInertia() / m.mis[i].m.mass_scale;
+    }
     m.bodies.push_back(b);
     TrackState t;
     t.ref = s;
@@ -235,10 +298,22 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     const double nth = (t.ref.theta - prev.theta) / dt;
     const b2Vec2 p = b->GetPosition();
     const b2Vec2 vel = b->GetLinearVelocity();
-    t.ax = tracking_accel(delta(p.x, prev.x), t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
-    t.ay = tracking_accel(delta(p.y, prev.y), t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
-    t.alpha = tracking_accel(prev.theta - b->GetAngle(), t.rth, nth, b->GetAngularVelocity(), dt, g.heading_gain,
-                             g.heading_rate_gain, alpha_lim);
+    if (m.noise) {
+      // The controller reads the pose with noise (the body, the sleep test and the reported state keep the truth).
+      const Mismatch& x = m.mis[i].m;
+      const double sx = x.position_noise > 0.0 ? x.position_noise * gaussian(m.noise_rng) : 0.0;
+      const double sy = x.position_noise > 0.0 ? x.position_noise * gaussian(m.noise_rng) : 0.0;
+      const double sth = x.heading_noise > 0.0 ? x.heading_noise * gaussian(m.noise_rng) : 0.0;
+      t.ax = tracking_accel(delta(p.x, prev.x) - sx, t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
+      t.ay = tracking_accel(delta(p.y, prev.y) - sy, t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
+      t.alpha = tracking_accel(prev.theta - b->GetAngle() - sth, t.rth, nth, b->GetAngularVelocity(), dt,
+                               g.heading_gain, g.heading_rate_gain, alpha_lim);
+    } else {
+      t.ax = tracking_accel(delta(p.x, prev.x), t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
+      t.ay = tracking_accel(delta(p.y, prev.y), t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
+      t.alpha = tracking_accel(prev.theta - b->GetAngle(), t.rth, nth, b->GetAngularVelocity(), dt, g.heading_gain,
+                               g.heading_rate_gain, alpha_lim);
+    }
     t.rx = nx;
     t.ry = ny;
     t.rth = nth;
@@ -251,12 +326,31 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
         std::abs(prev.theta - b->GetAngle()) <= kSleepPosTol && std::abs(vel.x) <= kSleepVelTol &&
         std::abs(vel.y) <= kSleepVelTol && std::abs(b->GetAngularVelocity()) <= kSleepVelTol) {
       b->SetAwake(false);  // zeroes its velocity and forces; the reference's rates are 0 already (settled)
+      if (!m.mis.empty()) std::fill(m.mis[i].pending.begin(), m.mis[i].pending.end(), 0.0f);  // nothing in flight
       continue;
     }
     ++awake_body_steps_;
-    const double mass = b->GetMass();
-    b->ApplyForceToCenter(b2Vec2(static_cast<float>(mass * t.ax), static_cast<float>(mass * t.ay)), false);
-    b->ApplyTorque(static_cast<float>(b->GetInertia() * t.alpha), false);
+    if (m.mis.empty()) {
+      const double mass = b->GetMass();
+      b->ApplyForceToCenter(b2Vec2(static_cast<float>(mass * t.ax), static_cast<float>(mass * t.ay)), false);
+      b->ApplyTorque(static_cast<float>(b->GetInertia() * t.alpha), false);
+      continue;
+    }
+    // Mismatch: the controller's nominal mass and inertia; the actuator clamps at force_limit_scale times the
+    // controller's saturation; the command acts delay_steps steps later.
+    MismatchState& ms = m.mis[i];
+    const double f_lim = ms.m.force_limit_scale * ms.mass * a_lim;
+    const double t_lim = ms.m.force_limit_scale * ms.inertia * alpha_lim;
+    float cmd[3] = {static_cast<float>(std::clamp(ms.mass * t.ax, -f_lim, f_lim)),
+                    static_cast<float>(std::clamp(ms.mass * t.ay, -f_lim, f_lim)),
+                    static_cast<float>(std::clamp(ms.inertia * t.alpha, -t_lim, t_lim))};
+    if (!ms.pending.empty()) {
+      float* slot = ms.pending.data() + 3 * ms.head;
+      for (int k = 0; k < 3; ++k) std::swap(cmd[k], slot[k]);  // apply the oldest, queue the newest
+      ms.head = (ms.head + 1) % (ms.pending.size() / 3);
+    }
+    b->ApplyForceToCenter(b2Vec2(cmd[0], cmd[1]), false);
+    b->ApplyTorque(cmd[2], false);
   }
   peak_force_ratio_ = peak;
   // 2. Contacts across the seam at the poses Box2D's collision pass is about to see; then the step.
@@ -354,6 +448,13 @@ void Box2dDynamics::hash_state(StateHasher& h) const {
   m.contacts->hash_state(h);
   h.add(awake_body_steps_);
   h.add(peak_force_ratio_);
+  if (!m.mis.empty()) {  // only with mismatch, so nominal runs keep their hash
+    h.add(m.noise_rng.state());
+    for (const MismatchState& ms : m.mis) {
+      h.add(static_cast<std::uint64_t>(ms.head));
+      for (float f : ms.pending) h.add(f);
+    }
+  }
 }
 
 void Box2dDynamics::set_body_velocity_for_test(int i, double vx, double vy, double omega) {

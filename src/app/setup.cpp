@@ -42,6 +42,7 @@ std::unique_ptr<Simulator> make_simulator(const Scenario& sc) {
   def.limits = sc.limits;
   def.footprint = sc.footprint;
   def.dt = sc.dt;
+  def.seed = sc.seed;
   auto dyn = make_dynamics(sc.dynamics, def, sc.physics, sc.file, sc.dynamics_line, sc.dynamics_col);
   return std::make_unique<Simulator>(sc, std::move(planner), opt, std::move(dyn));
 }

@@ -1,5 +1,6 @@
 #pragma once
 /// \file Interface of the dynamics backends (ideal analytic integrator, Box2D rigid bodies).
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -41,6 +42,7 @@ struct DynamicsDef {
   Limits limits;               ///< dynamic limits
   Footprint footprint;         ///< vehicle rectangle
   double dt = 0.01;            ///< physics step, s
+  std::uint64_t seed = 1;      ///< scenario seed (Box2D: its `spread:` draws and sensor-noise streams derive from it)
 };
 
 }  // namespace hw

@@ -11,6 +11,7 @@ double ParamSet::get(const ParamSpec& spec) const {
   auto it = values.find(spec.key);
   if (it == values.end()) return spec.def;
   const Entry& e = it->second;
+  if (e.is_list) throw InputError(file, e.line, e.col, std::string("'") + spec.key + "' must be a number");
   if (!std::isfinite(e.value) && !(std::isinf(e.value) && e.value > 0 && std::isinf(spec.max))) {
     throw InputError(file, e.line, e.col, std::string("'") + spec.key + "' must be a finite number");
   }

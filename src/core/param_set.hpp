@@ -4,6 +4,7 @@
 #include <map>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace hw {
 
@@ -24,13 +25,15 @@ class ParamSet {
     double value = 0.0;  ///< the number (booleans are 0/1)
     int line = 0;        ///< 1-based line, 0 when it came from the command line
     int col = 0;         ///< 1-based column
+    bool is_list{false};        ///< true when the value was a list of numbers (only blocks that allow lists)
+    std::vector<double> list{}; ///< the numbers of a list value
   };
   /// File the values came from (for error messages).
   std::string file;
   /// Values by dotted key.
   std::map<std::string, Entry> values;
 
-  /// Value of `key`, or the spec's default; throws InputError if outside [min, max].
+  /// Value of `key`, or the spec's default; throws InputError if outside [min, max] or a list.
   double get(const ParamSpec& spec) const;
   /// Throws InputError naming the first key that no spec in `specs` declares; `where` names the block.
   void check_known(std::span<const ParamSpec> specs, const std::string& where) const;

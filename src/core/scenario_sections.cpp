@@ -59,7 +59,7 @@ void parse_physics(const YamlReader& rd, YAML::Node root, Scenario& sc) {
     rd.require_map(ph, "physics");
     if (ph["dt"]) sc.dt = rd.positive(ph["dt"], "physics.dt");
     sc.physics.file = rd.file();
-    rd.params(ph, "", sc.physics, {"dt"});
+    rd.params(ph, "", sc.physics, {"dt"}, true);
   }
   if (sc.dt > kMaxDt) rd.fail(root["physics"]["dt"], "'physics.dt' must be at most 0.1 s");
   const double ratio = sc.hub_period / sc.dt;

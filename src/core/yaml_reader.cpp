@@ -119,7 +119,7 @@ Cell YamlReader::cell(const YAML::Node& n, const std::string& key, int size, int
 }
 
 void YamlReader::params(const YAML::Node& map, const std::string& prefix, ParamSet& out,
-                        const std::set<std::string>& skip) const {
+                        const std::set<std::string>& skip, bool lists) const {
   check_unique(map, prefix.empty() ? "a parameter block" : "'" + prefix + "'");
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string k = it->first.Scalar();
@@ -127,13 +127,20 @@ void YamlReader::params(const YAML::Node& map, const std::string& prefix, ParamS
     const std::string key = prefix.empty() ? k : prefix + "." + k;
     const YAML::Node v = it->second;
     if (v.IsMap()) {
-      params(v, key, out, skip);
+      params(v, key, out, skip, lists);
       continue;
     }
-    if (!v.IsScalar()) fail(v, "'" + key + "' must be a number");
     ParamSet::Entry e;
     e.line = line(v);
     e.col = col(v);
+    if (lists && v.IsSequence()) {
+      if (v.size() == 0) fail(v, "'" + key + "' must be a non-empty list of numbers");
+      e.is_list = true;
+      for (std::size_t k = 0; k < v.size(); ++k) e.list.push_back(number(v[k], key + "[" + std::to_string(k) + "]"));
+      out.values[key] = e;
+      continue;
+    }
+    if (!v.IsScalar()) fail(v, "'" + key + "' must be a number");
     bool b = false;
     if (YAML::convert<bool>::decode(v, b) && v.Scalar() != "0" && v.Scalar() != "1") {
       e.value = b ? 1.0 : 0.0;

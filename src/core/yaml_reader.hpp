@@ -53,8 +53,10 @@ class YamlReader {
   /// A cell [i, j] inside a `size` x `height` grid (height <= 0: square).
   Cell cell(const YAML::Node& n, const std::string& key, int size, int height = 0) const;
   /// Flattens a map of numbers/booleans (nested maps become dotted keys under `prefix`) into `out`, each entry
-  /// remembering its place; top-level keys in `skip` are left out.
-  void params(const YAML::Node& map, const std::string& prefix, ParamSet& out, const std::set<std::string>& skip) const;
+  /// remembering its place; top-level keys in `skip` are left out. With `lists`, a list of numbers is kept as a
+  /// list entry (the backend decides which keys take one: physics mismatch keys).
+  void params(const YAML::Node& map, const std::string& prefix, ParamSet& out, const std::set<std::string>& skip,
+              bool lists = false) const;
 
   /// The file named in messages.
   const std::string& file() const { return file_; }

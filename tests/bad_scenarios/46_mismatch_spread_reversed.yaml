@@ -1,0 +1,4 @@
+grid: {size: 10}
+vehicles: {count: 3}
+physics:
+  mass_scale: {spread: [2, 1]}

@@ -55,7 +55,8 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
                  {"footprint_outside", s.safety.footprint_outside},
                  {"cannot_stop", s.safety.cannot_stop},
                  {"obstacle_contacts", s.safety.obstacle_contacts},
-                 {"vehicle_contacts", s.safety.vehicle_contacts}};
+                 {"vehicle_contacts", s.safety.vehicle_contacts},
+                 {"min_margin_cells", s.min_margin_cells}};
   return j;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "src/sim/safety_monitor.hpp"
+
 
 namespace hw {
 namespace {
@@ -49,7 +51,8 @@ const std::vector<Maneuver>& track_maneuvers() {
   return all;
 }
 
-TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double settle_s, double limit_s) {
+TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double settle_s, double limit_s,
+                          const Limits& limits) {
   const Grid grid(m.grid_size, true);
   std::vector<VehicleState> state(1);
   state[0] = {centre(m.start.i), centre(m.start.j), orient_angle(m.heading), 0.0, 0.0};
@@ -62,6 +65,29 @@ TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double se
   const double rest = dyn.rest_tol();
   const long max_steps = std::lround(limit_s / dt);
   long settle_left = std::lround(settle_s / dt);
+  // The cells the maneuver holds (the monitor's reservation list) and their version.
+  SafetyMonitor monitor(grid, Footprint{}, limits, 1);
+  SafetyCounts counts;
+  std::vector<std::vector<int>> held(1);
+  std::uint64_t version = 0;
+  Cell leg_start = m.start;
+  auto hold_cells = [&](double now) {
+    std::vector<int> cells;
+    if (seg < m.segments.size() && m.segments[seg].kind == ManeuverSegment::Kind::Translate) {
+      const ManeuverSegment& g = m.segments[seg];
+      const Cell aim = (g.release_s >= 0.0 && now < g.release_s - 1e-9) ? g.grant : g.target;
+      for (Cell c = leg_start;; c = g.axis == Orient::H ? grid.offset(c, g.sign, 0) : grid.offset(c, 0, g.sign)) {
+        cells.push_back(grid.index(c));
+        if (c == aim || cells.size() > static_cast<std::size_t>(grid.cells())) break;
+      }
+    } else {
+      cells.push_back(grid.index(grid.cell_at(state[0].x, state[0].y)));
+    }
+    if (cells != held[0]) {
+      held[0] = std::move(cells);
+      ++version;
+    }
+  };
   for (long k = 0; k < max_steps && settle_left > 0; ++k) {
     const double t = k * dt;
     const VehicleState& s = state[0];
@@ -82,6 +108,8 @@ TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double se
     dyn.step(goal, dt, state);
     const double now = (k + 1) * dt;
     tr.samples.push_back({now, state[0]});
+    hold_cells(now);
+    monitor.check_lists(held, version, state, now, counts);
     // Executor: the segment is done when the vehicle is at rest on its target (the simulator's rule).
     if (seg < m.segments.size()) {
       const ManeuverSegment& g = m.segments[seg];
@@ -95,9 +123,14 @@ TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double se
       } else {
         done = std::abs(n.theta - g.heading) <= tol && std::abs(n.omega) <= rest;
       }
-      if (done && ++seg == m.segments.size()) tr.arrival_s = now;
+      if (done) {
+        leg_start = grid.cell_at(n.x, n.y);
+        if (++seg == m.segments.size()) tr.arrival_s = now;
+      }
     }
   }
+  tr.min_margin_cells = monitor.min_margin();
+  tr.violations = counts.footprint_outside + counts.cannot_stop;
   return tr;
 }
 
@@ -115,6 +148,9 @@ TrackMetrics compare_traces(const std::string& name, const Grid& grid, const Tra
   }
   r.rms_speed_err = n ? std::sqrt(sq / n) : 0.0;
   r.arrival_ref_s = ref.arrival_s;
+  r.min_margin_cells = test.min_margin_cells;
+  r.min_margin_ref_cells = ref.min_margin_cells;
+  r.violations = test.violations;
   r.arrival_dt_s = (ref.arrival_s < 0 || test.arrival_s < 0) ? INFINITY : test.arrival_s - ref.arrival_s;
   return r;
 }
@@ -127,6 +163,9 @@ TrackMetrics worst_of(const std::vector<TrackMetrics>& all) {
     w.max_heading_err_deg = std::max(w.max_heading_err_deg, m.max_heading_err_deg);
     if (std::abs(m.arrival_dt_s) > std::abs(w.arrival_dt_s)) w.arrival_dt_s = m.arrival_dt_s;
     w.rms_speed_err = std::max(w.rms_speed_err, m.rms_speed_err);
+    w.min_margin_cells = std::min(w.min_margin_cells, m.min_margin_cells);
+    w.min_margin_ref_cells = std::min(w.min_margin_ref_cells, m.min_margin_ref_cells);
+    w.violations += m.violations;
   }
   return w;
 }

@@ -48,10 +48,17 @@ struct TrackSample {
 struct TrackTrace {
   std::vector<TrackSample> samples;  ///< every step
   double arrival_s = -1.0;           ///< time the last segment finished, s (-1: never within the time limit)
+  double min_margin_cells = 1.0;     ///< SafetyMonitor::min_margin() over the run against the maneuver's cells, cells
+  long violations = 0;               ///< I2 + I3 vehicle-steps the monitor counted
 };
 
 /// Drives `m` on `dyn` (reset here) with physics step dt, then holds for `settle_s`; at most `limit_s` in all.
-TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double settle_s = 1.0, double limit_s = 200.0);
+/// Every step the safety monitor checks the state against the cells the maneuver holds, as the simulator's
+/// reservations would: during a leg every cell from the leg's first through the granted one (`grant` until
+/// `release_s`, then `target`), while turning or holding the current cell.
+/// `limits` are the backend's (the monitor's I3 brakes at limits.u_max).
+TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double settle_s = 1.0, double limit_s = 200.0,
+                          const Limits& limits = Limits{});
 
 /// Accuracy of one backend against the reference run of the same maneuver.
 struct TrackMetrics {
@@ -61,6 +68,9 @@ struct TrackMetrics {
   double arrival_dt_s = 0.0;        ///< arrival time minus the reference's, s
   double rms_speed_err = 0.0;       ///< RMS over samples of the linear speed difference, cells/s
   double arrival_ref_s = 0.0;       ///< the reference's arrival time, s
+  double min_margin_cells = 1.0;    ///< the tested run's smallest safety margin (TrackTrace), cells
+  double min_margin_ref_cells = 1.0;///< the reference run's, cells
+  long violations = 0;              ///< the tested run's I2 + I3 vehicle-steps
 };
 
 /// Compares `test` to `ref` sample by sample (the shorter one is held at its last sample).

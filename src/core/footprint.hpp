@@ -14,9 +14,11 @@ struct CellBox {
   int j0, j1;  ///< rows, cells
 };
 
-/// Cell range the footprint at (x, y, theta) overlaps; touching an edge (within 1e-7 cells) is not overlapping.
-inline CellBox footprint_box(const Footprint& fp, double x, double y, double theta) {
-  constexpr double kSlack = 1e-7;
+/// Touching a cell edge within this is not overlapping the cell, cells.
+inline constexpr double kFootprintSlack = 1e-7;
+
+/// Half-extents (hx, hy) of the axis-aligned bounds of the footprint at heading theta, cells.
+inline void footprint_half_extents(const Footprint& fp, double theta, double& hx, double& hy) {
   // The two resting headings are by far the most common: skip the trigonometry for them (same values).
   double c, s;
   if (theta == 0.0) {
@@ -29,8 +31,15 @@ inline CellBox footprint_box(const Footprint& fp, double x, double y, double the
     c = std::abs(std::cos(theta));
     s = std::abs(std::sin(theta));
   }
-  const double hx = 0.5 * fp.length * c + 0.5 * fp.width * s;
-  const double hy = 0.5 * fp.length * s + 0.5 * fp.width * c;
+  hx = 0.5 * fp.length * c + 0.5 * fp.width * s;
+  hy = 0.5 * fp.length * s + 0.5 * fp.width * c;
+}
+
+/// Cell range the footprint at (x, y, theta) overlaps; touching an edge (within kFootprintSlack) is not overlapping.
+inline CellBox footprint_box(const Footprint& fp, double x, double y, double theta) {
+  constexpr double kSlack = kFootprintSlack;
+  double hx, hy;
+  footprint_half_extents(fp, theta, hx, hy);
   return {floor_int(x - hx + kSlack), floor_int(x + hx - kSlack), floor_int(y - hy + kSlack),
           floor_int(y + hy - kSlack)};
 }

@@ -40,6 +40,49 @@ std::string SafetyMonitor::check_lists(const std::vector<std::vector<int>>& list
 }
 
 template <class Reserved>
+double SafetyMonitor::margin(const Reserved& reserved, int v, double x, double y, double theta, bool inside) const {
+  // The footprint's bounds [x0, x1] x [y0, y1] (the box I2 tests) against every cell within one cell of them that
+  // v does not hold: the gap to a cell apart from the box, or minus the depth of a cell the box overlaps.
+  double hx, hy;
+  footprint_half_extents(fp_, theta, hx, hy);
+  const double x0 = x - hx, x1 = x + hx, y0 = y - hy, y1 = y + hy;
+  if (inside) {
+    // Only a margin below the smallest so far matters. The box lies in v's cells (I2's test passed); if the box
+    // grown by that smallest margin r still overlaps the same cells, every point within r of the box is in them
+    // and this margin is at least r (to within kFootprintSlack): nothing to compute (most checks).
+    const double r = std::max(min_margin_, 0.0);
+    constexpr double e = kFootprintSlack;
+    if (floor_int(x0 - r + e) == floor_int(x0 + e) && floor_int(x1 + r - e) == floor_int(x1 - e) &&
+        floor_int(y0 - r + e) == floor_int(y0 + e) && floor_int(y1 + r - e) == floor_int(y1 - e)) {
+      return kMarginCap;
+    }
+  }
+  const int i0 = floor_int(x0) - 1, i1 = floor_int(x1) + 1, j0 = floor_int(y0) - 1, j1 = floor_int(y1) + 1;
+  double m = kMarginCap;
+  for (int j = j0; j <= j1; ++j) {
+    const double gy = std::max(j - y1, y0 - (j + 1));  // > 0: apart along y; <= 0: minus the overlap
+    for (int i = i0; i <= i1; ++i) {
+      const int c = box_cell_index(*grid_, i, j);
+      if (c >= 0) {
+        // The cell -> vehicle map is exact unless an I1 conflict overwrote it: then ask the list.
+        const bool mine = overlaps_ == 0 ? (seen_step_[c] == step_ && seen_[c] == v) : [&] {
+          const auto l = reserved(v);
+          return std::find(l.begin(), l.end(), c) != l.end();
+        }();
+        if (mine) continue;
+      }
+      const double gx = std::max(i - x1, x0 - (i + 1));
+      const double d = (gx > 0.0 || gy > 0.0) ? std::sqrt(std::max(gx, 0.0) * std::max(gx, 0.0) +
+                                                          std::max(gy, 0.0) * std::max(gy, 0.0))
+                                              : std::max(gx, gy);
+      m = std::min(m, d);
+    }
+  }
+  // I2's test lets the box touch an unreserved cell by kFootprintSlack: the margin is then 0, not negative.
+  return inside ? std::max(m, 0.0) : std::min(m, -kFootprintSlack);
+}
+
+template <class Reserved>
 std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t version,
                                       const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
   std::string first;
@@ -112,7 +155,9 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
     last_[v] = s;
     last_ok_[v] = 3;
     // I2: footprint inside own reserved cells.
-    if (!box_inside(v, s.x, s.y, s.theta)) {
+    const bool in2 = box_inside(v, s.x, s.y, s.theta);
+    min_margin_ = std::min(min_margin_, margin(reserved, v, s.x, s.y, s.theta, in2));
+    if (!in2) {
       last_ok_[v] &= ~1;
       footprint_cells(*grid_, fp_, s.x, s.y, s.theta, cells_);
       ++counts.footprint_outside;
@@ -126,7 +171,9 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
     if (stop != 0.0) {
       const bool along_x = orient_of(s.theta) == Orient::H;
       const double sx = s.x + (along_x ? stop : 0.0), sy = s.y + (along_x ? 0.0 : stop);
-      if (!box_inside(v, sx, sy, s.theta)) {
+      const bool in3 = box_inside(v, sx, sy, s.theta);
+      min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, in3));
+      if (!in3) {
         last_ok_[v] &= ~2;
         footprint_cells(*grid_, fp_, sx, sy, s.theta, cells_);
         ++counts.cannot_stop;

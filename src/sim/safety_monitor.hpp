@@ -39,8 +39,18 @@ class SafetyMonitor {
                           const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
   /// True when vehicle v broke I2 or I3 at the last check (for drawing it; false before the first check).
   bool violating(int v) const { return v < static_cast<int>(last_ok_.size()) && last_ok_[v] != 3; }
+  /// Distances of at least this are reported as this, cells.
+  static constexpr double kMarginCap = 1.0;
+  /// Smallest safety margin over every vehicle and check so far, cells (kMarginCap before any): the distance from
+  /// the footprint, and from its full-braking stop pose, to the boundary of the vehicle's reserved cells, in the
+  /// geometry of I2/I3 (the footprint's axis-aligned bounds against the union of reserved cells). Negative
+  /// (minus the depth into the deepest unreserved cell) exactly when I2 or I3 is violated. Cheap: a box whose
+  /// cells stay the same when grown by the smallest margin so far cannot lower it and is not measured.
+  double min_margin() const { return min_margin_; }
 
  private:
+  template <class Reserved>
+  double margin(const Reserved& reserved, int v, double x, double y, double theta, bool inside) const;
   template <class Reserved>
   std::string check_impl(const Reserved& reserved, std::uint64_t version, const std::vector<VehicleState>& states,
                          double time, SafetyCounts& counts);
@@ -57,6 +67,7 @@ class SafetyMonitor {
   std::vector<VehicleState> last_;     // poses at the last check
   std::vector<std::uint8_t> last_ok_;  // I2 and I3 held at the last check (bit 0: I2, bit 1: I3)
   std::vector<int> cells_;
+  double min_margin_ = kMarginCap;  // see min_margin()
 };
 
 }  // namespace hw

@@ -166,6 +166,7 @@ RunSummary Simulator::summary() const {
   s.plan_time_mean_us = calls ? w_.plan_time_total_us / calls : 0.0;
   s.plan_time_max_us = w_.plan_time_max_us;
   s.safety = w_.safety;
+  s.min_margin_cells = monitor_.min_margin();
   s.faults_injected = w_.faults_injected;
   s.stall_events = static_cast<long>(w_.stalls.size());
   for (const StallEvent& e : w_.stalls) s.stalls_open += e.cleared_s < 0 ? 1 : 0;

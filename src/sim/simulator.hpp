@@ -41,6 +41,7 @@ struct RunSummary {
   double plan_time_mean_us = 0;  ///< mean wall time of one plan() call, microseconds
   double plan_time_max_us = 0;   ///< longest plan() call, microseconds
   SafetyCounts safety;           ///< invariant violations and contacts
+  double min_margin_cells = SafetyMonitor::kMarginCap;  ///< smallest safety margin so far (SafetyMonitor::min_margin)
   long faults_injected = 0;      ///< failures, delayed grants and lost messages injected
   long stall_events = 0;         ///< stall events detected
   long stalls_open = 0;          ///< stall events not cleared at the end
@@ -74,7 +75,7 @@ class Simulator {
   const Dynamics& dynamics() const { return *dyn_; }
   /// The planner.
   const Planner& planner() const { return *planner_; }
-  /// The safety monitor (which vehicles broke I2/I3 at the last step).
+  /// The safety monitor (which vehicles broke I2/I3 at the last step; its min_margin()).
   const SafetyMonitor& monitor() const { return monitor_; }
   /// The motion goals of the last step (what the controllers asked for).
   const std::vector<MotionGoal>& goals() const { return goals_; }

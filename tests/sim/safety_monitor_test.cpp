@@ -180,3 +180,68 @@ TEST(SafetyMonitor, OffABoundedGridIsOutside) {
 
 }  // namespace
 }  // namespace hw
+
+namespace hw {
+namespace {
+
+/// The smallest margin after one check of `states` against `lists` on a fresh 6x6 torus monitor.
+double margin_of(const std::vector<std::vector<int>>& lists, const std::vector<VehicleState>& states,
+                 SafetyCounts* counts_out = nullptr) {
+  Fixture f(static_cast<int>(lists.size()));
+  f.monitor.check_lists(lists, 1, states, 1.0, f.counts);
+  if (counts_out) *counts_out = f.counts;
+  return f.monitor.min_margin();
+}
+
+int c6(int i, int j) { return Grid(6, true).index({i, j}); }
+
+TEST(SafetyMonitorMargin, FootprintAtRestInItsOnlyCellHasTheSlackAlongItsLength) {
+  EXPECT_NEAR(margin_of({{c6(2, 2)}}, {at(2.5, 2.5)}), 0.15, 1e-12);             // (1 - 0.7) / 2
+  EXPECT_NEAR(margin_of({{c6(2, 2)}}, {at(2.5, 2.5, kHalfPi)}), 0.15, 1e-12);    // heading V: along y
+  EXPECT_NEAR(margin_of({{c6(1, 2), c6(2, 2), c6(3, 2)}}, {at(2.5, 2.5)}), 0.25, 1e-12);  // then across: (1 - 0.5) / 2
+}
+
+TEST(SafetyMonitorMargin, StopPoseCountsAndAViolationIsNegative) {
+  // Moving east at 1.2 cells/s at x = 2.7: the stop pose (braking 0.72) reaches 3.77, 0.23 short of cell 4.
+  EXPECT_NEAR(margin_of({{c6(2, 2), c6(3, 2)}}, {at(2.7, 2.5, 0.0, 1.2)}), 0.23, 1e-9);
+  // At 0.8 cells/s holding one cell: the stop pose (3.17 at its front) is 0.17 deep in cell 3 (I3 only).
+  SafetyCounts c;
+  EXPECT_NEAR(margin_of({{c6(2, 2)}}, {at(2.5, 2.5, 0.0, 0.8)}, &c), -0.17, 1e-9);
+  EXPECT_EQ(c.cannot_stop, 1);
+  EXPECT_EQ(c.footprint_outside, 0);
+  // The footprint itself 0.05 into cell 3 (I2 and I3).
+  EXPECT_NEAR(margin_of({{c6(2, 2)}}, {at(2.7, 2.5)}, &c), -0.05, 1e-9);
+  EXPECT_EQ(c.footprint_outside, 1);
+}
+
+TEST(SafetyMonitorMargin, TouchingAnEdgeIsZeroNotNegative) {
+  EXPECT_EQ(margin_of({{c6(2, 2), c6(1, 2), c6(3, 2)}}, {at(2.5, 2.5 + 0.25)}), 0.0);  // side flush with y = 3
+}
+
+TEST(SafetyMonitorMargin, TurningFootprintUsesItsRotatedBounds) {
+  // At 45 degrees the bounds are (0.35 + 0.25) / sqrt(2) = 0.4243 on each side of the centre.
+  EXPECT_NEAR(margin_of({{c6(2, 2)}}, {at(2.5, 2.5, 0.25 * M_PI)}), 0.5 - 0.6 / std::sqrt(2.0), 1e-9);
+}
+
+TEST(SafetyMonitorMargin, AcrossTheTorusSeamOwnCellsCount) {
+  // At x = 0.2 the footprint covers cells 5 and 0 of the row; the vehicle holds both columns' three rows, so only
+  // cells 1 (0.45 away) and 4 (0.85) are not its own.
+  const std::vector<int> mine = {c6(5, 1), c6(5, 2), c6(5, 3), c6(0, 1), c6(0, 2), c6(0, 3)};
+  EXPECT_NEAR(margin_of({mine}, {at(0.2, 2.5)}), 0.45, 1e-9);
+}
+
+TEST(SafetyMonitorMargin, DistancesOfACellOrMoreAreCapped) {
+  std::vector<int> block;
+  for (int j = 1; j <= 3; ++j)
+    for (int i = 1; i <= 3; ++i) block.push_back(c6(i, j));
+  EXPECT_EQ(margin_of({block}, {at(2.5, 2.5)}), SafetyMonitor::kMarginCap);
+}
+
+TEST(SafetyMonitorMargin, AnI1ConflictDoesNotHideOwnCells) {
+  // Cell (3, 2) is held by both; the monitor's cell map names vehicle 1 there, yet it is vehicle 0's too.
+  const double m = margin_of({{c6(2, 2), c6(3, 2)}, {c6(3, 2), c6(4, 2)}}, {at(2.5, 2.5, 0.0, 1.0), at(4.5, 2.5)});
+  EXPECT_NEAR(m, 0.15, 1e-9);  // vehicle 0's rear and vehicle 1's front, not a negative stop pose
+}
+
+}  // namespace
+}  // namespace hw

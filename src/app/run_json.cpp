@@ -1,5 +1,6 @@
 #include "src/app/run_json.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -56,7 +57,8 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
                  {"cannot_stop", s.safety.cannot_stop},
                  {"obstacle_contacts", s.safety.obstacle_contacts},
                  {"vehicle_contacts", s.safety.vehicle_contacts},
-                 {"min_margin_cells", s.min_margin_cells}};
+                 {"min_margin_cells", std::isnan(s.min_margin_cells) ? nlohmann::json(nullptr)
+                                                                     : nlohmann::json(s.min_margin_cells)}};
   return j;
 }
 

@@ -67,6 +67,7 @@ TrackTrace drive_maneuver(const Maneuver& m, Dynamics& dyn, double dt, double se
   long settle_left = std::lround(settle_s / dt);
   // The cells the maneuver holds (the monitor's reservation list) and their version.
   SafetyMonitor monitor(grid, Footprint{}, limits, 1);
+  monitor.set_margin(true);
   SafetyCounts counts;
   std::vector<std::vector<int>> held(1);
   std::uint64_t version = 0;

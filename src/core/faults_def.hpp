@@ -64,6 +64,7 @@ struct FaultsDef {
 struct MonitorDef {
   double stall_after = 30.0;      ///< `monitor.stall_after`: a vehicle that has not got closer to its target for this long is stalled, s
   double timeline_period = 10.0;  ///< `monitor.timeline_period`: spacing of the run JSON's timeline samples, s
+  bool margin = false;            ///< `monitor.margin`: measure safety.min_margin_cells (off: it costs ~15 % of a run)
 };
 
 }  // namespace hw

@@ -125,7 +125,8 @@ void parse_monitor(const YamlReader& rd, YAML::Node root, Scenario& sc) {
   const YAML::Node mo = root["monitor"];
   if (!mo) return;
   rd.require_map(mo, "monitor");
-  rd.check_keys(mo, {"stall_after", "timeline_period"}, "'monitor'");
+  rd.check_keys(mo, {"stall_after", "timeline_period", "margin"}, "'monitor'");
+  if (mo["margin"]) sc.monitor.margin = rd.boolean(mo["margin"], "monitor.margin");
   if (mo["stall_after"]) sc.monitor.stall_after = rd.positive(mo["stall_after"], "monitor.stall_after");
   if (mo["timeline_period"]) {
     sc.monitor.timeline_period = rd.positive(mo["timeline_period"], "monitor.timeline_period");

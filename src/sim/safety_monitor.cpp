@@ -156,7 +156,7 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
     last_ok_[v] = 3;
     // I2: footprint inside own reserved cells.
     const bool in2 = box_inside(v, s.x, s.y, s.theta);
-    min_margin_ = std::min(min_margin_, margin(reserved, v, s.x, s.y, s.theta, in2));
+    if (margin_on_) min_margin_ = std::min(min_margin_, margin(reserved, v, s.x, s.y, s.theta, in2));
     if (!in2) {
       last_ok_[v] &= ~1;
       footprint_cells(*grid_, fp_, s.x, s.y, s.theta, cells_);
@@ -172,7 +172,7 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
       const bool along_x = orient_of(s.theta) == Orient::H;
       const double sx = s.x + (along_x ? stop : 0.0), sy = s.y + (along_x ? 0.0 : stop);
       const bool in3 = box_inside(v, sx, sy, s.theta);
-      min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, in3));
+      if (margin_on_) min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, in3));
       if (!in3) {
         last_ok_[v] &= ~2;
         footprint_cells(*grid_, fp_, sx, sy, s.theta, cells_);

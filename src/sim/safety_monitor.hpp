@@ -47,6 +47,10 @@ class SafetyMonitor {
   /// (minus the depth into the deepest unreserved cell) exactly when I2 or I3 is violated. Cheap: a box whose
   /// cells stay the same when grown by the smallest margin so far cannot lower it and is not measured.
   double min_margin() const { return min_margin_; }
+  /// Turns the margin measurement on (off by default: it costs about 15 % of an ideal 50x50 run's instructions).
+  void set_margin(bool on) { margin_on_ = on; }
+  /// True when the margin is measured.
+  bool margin_on() const { return margin_on_; }
 
  private:
   template <class Reserved>
@@ -68,6 +72,7 @@ class SafetyMonitor {
   std::vector<std::uint8_t> last_ok_;  // I2 and I3 held at the last check (bit 0: I2, bit 1: I3)
   std::vector<int> cells_;
   double min_margin_ = kMarginCap;  // see min_margin()
+  bool margin_on_ = false;          // see set_margin()
 };
 
 }  // namespace hw

@@ -28,6 +28,7 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<Planner> planner,
       w_(grid_, scenario.vehicle_count),
       monitor_(grid_, scenario.footprint, scenario.limits, scenario.vehicle_count) {
   round_steps_ = std::max(1L, std::lround(sc_.hub_period / sc_.dt));
+  monitor_.set_margin(sc_.monitor.margin);
   w_.rng = Rng(sc_.seed);
   w_.fault_rng = Rng(sc_.seed ^ kFaultStreamSalt);
   const int n = sc_.vehicle_count;
@@ -166,7 +167,7 @@ RunSummary Simulator::summary() const {
   s.plan_time_mean_us = calls ? w_.plan_time_total_us / calls : 0.0;
   s.plan_time_max_us = w_.plan_time_max_us;
   s.safety = w_.safety;
-  s.min_margin_cells = monitor_.min_margin();
+  s.min_margin_cells = monitor_.margin_on() ? monitor_.min_margin() : std::nan("");
   s.faults_injected = w_.faults_injected;
   s.stall_events = static_cast<long>(w_.stalls.size());
   for (const StallEvent& e : w_.stalls) s.stalls_open += e.cleared_s < 0 ? 1 : 0;

@@ -41,7 +41,7 @@ struct RunSummary {
   double plan_time_mean_us = 0;  ///< mean wall time of one plan() call, microseconds
   double plan_time_max_us = 0;   ///< longest plan() call, microseconds
   SafetyCounts safety;           ///< invariant violations and contacts
-  double min_margin_cells = SafetyMonitor::kMarginCap;  ///< smallest safety margin so far (SafetyMonitor::min_margin)
+  double min_margin_cells = 0.0;  ///< smallest safety margin so far (SafetyMonitor::min_margin), NaN unless monitor.margin
   long faults_injected = 0;      ///< failures, delayed grants and lost messages injected
   long stall_events = 0;         ///< stall events detected
   long stalls_open = 0;          ///< stall events not cleared at the end

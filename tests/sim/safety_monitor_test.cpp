@@ -188,6 +188,7 @@ namespace {
 double margin_of(const std::vector<std::vector<int>>& lists, const std::vector<VehicleState>& states,
                  SafetyCounts* counts_out = nullptr) {
   Fixture f(static_cast<int>(lists.size()));
+  f.monitor.set_margin(true);
   f.monitor.check_lists(lists, 1, states, 1.0, f.counts);
   if (counts_out) *counts_out = f.counts;
   return f.monitor.min_margin();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "physics/box2d_dynamics.hpp"
+#include "planning/planner_factory.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/scenario.hpp"
 #include "src/core/state_hasher.hpp"
@@ -18,7 +19,7 @@ namespace hw {
 namespace {
 
 ParamSet physics_of(const std::string& block) {
-  return parse_scenario("grid: {size: 8}\nvehicles: {count: 4}\nphysics: " + block + "\n", "<mm>").physics;
+  return parse_scenario("grid: {size: 8}\nvehicles: {count: 4}\nphysics: " + block + "\n", "<mm>", planner_catalog()).physics;
 }
 
 /// The error message of loading the physics block `block` and building the backend ("" if none).

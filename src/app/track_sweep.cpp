@@ -25,7 +25,7 @@ bool noisy(const MismatchAxis& a) {
 
 const std::vector<MismatchAxis>& mismatch_axes() {
   static const std::vector<MismatchAxis> axes = {
-      {"mass_scale", "mass_scale (body mass / the controller's)", {"mass_scale"},
+      {"mass_scale", "mass_scale (body mass / controller model)", {"mass_scale"},
        {1.0, 0.5, 0.75, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0}},
       {"damping", "linear_damping = angular_damping (1/s)", {"linear_damping", "angular_damping"},
        {0.0, 0.25, 0.5, 1.0, 1.5, 2.0}},
@@ -85,8 +85,10 @@ std::string mismatch_envelope(const std::vector<MismatchPoint>& points) {
     std::map<double, double> worst;
     for (const MismatchPoint& p : points) {
       if (p.axis != a.name) continue;
-      auto [it, fresh] = worst.emplace(p.value, p.metrics.min_margin_cells);
-      if (!fresh) it->second = std::min(it->second, p.metrics.min_margin_cells);
+      // A maneuver that never finished counts as outside the envelope (margin -1): it is still oscillating.
+      const double m = std::isfinite(p.metrics.arrival_dt_s) ? p.metrics.min_margin_cells : -1.0;
+      auto [it, fresh] = worst.emplace(p.value, m);
+      if (!fresh) it->second = std::min(it->second, m);
     }
     const double nominal = a.values.front();
     double lo = nominal, hi = nominal;  // the contiguous range around nominal with a positive margin
@@ -95,7 +97,7 @@ std::string mismatch_envelope(const std::vector<MismatchPoint>& points) {
          ++it)
       lo = it->first;
     char line[256];
-    std::snprintf(line, sizeof line, "%-18s margin > 0 on every maneuver for %g .. %g (worst margin there %.4f)\n",
+    std::snprintf(line, sizeof line, "%-18s every maneuver arrives with margin > 0 for %g .. %g (worst margin there %.4f)\n",
                   a.name.c_str(), lo, hi, [&] {
                     double w = 1.0;
                     for (const auto& [v, m] : worst)
@@ -163,13 +165,20 @@ void write_mismatch_sweep(const std::string& dir, const std::vector<MismatchPoin
         << "' index k u 1:3 w lp pt 7 ps 0.6 t word('" << names << "', k + 1)\n"
         << "unset multiplot\n";
     }
-    const std::string cmd = "gnuplot '" + gp.string() + "' > /dev/null 2>&1";
+    const fs::path log = fs::path(dir) / ("mismatch_" + a.name + ".log.tmp");
+    const std::string cmd = "gnuplot '" + gp.string() + "' > '" + log.string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
+    std::string msg;
+    if (rc != 0) {
+      std::ifstream in(log);
+      for (std::string l; std::getline(in, l);) msg += (msg.empty() ? "" : " / ") + l;
+    }
     fs::remove(dat);
     fs::remove(gp);
+    fs::remove(log);
     if (rc != 0) {
       fs::remove(png.string() + ".tmp");
-      throw std::runtime_error("gnuplot failed for " + png.string());
+      throw std::runtime_error("gnuplot failed for " + png.string() + (msg.empty() ? "" : ": " + msg));
     }
     fs::rename(png.string() + ".tmp", png);
   }

@@ -34,7 +34,8 @@ struct MismatchPoint {
 /// alpha_max of both backends.
 std::vector<MismatchPoint> run_mismatch_sweep(double dt, int seeds, const ParamSet& extra = {}, double accel_scale = 1.0);
 
-/// For each axis the largest value up to which every maneuver kept a positive margin (the envelope), as text.
+/// For each axis the range around nominal in which every maneuver arrived and kept a positive margin (the
+/// envelope), as text.
 std::string mismatch_envelope(const std::vector<MismatchPoint>& points);
 
 /// Writes DIR/mismatch_sweep.csv and DIR/mismatch_<axis>.png (gnuplot: worst position error and smallest margin

@@ -1,4 +1,5 @@
-// Every file under scenarios/ loads and runs briefly (ideal dynamics, a few simulated seconds). Scenarios with rogue
+// Every file under scenarios/ loads and runs briefly (ideal dynamics unless it sets Box2D parameters, a few
+// simulated seconds). Scenarios with rogue
 // vehicles (`faults.rogue`, scenarios/faults/) run to their end instead and must break the invariants.
 #include <gtest/gtest.h>
 
@@ -19,8 +20,16 @@ TEST(ScenariosSmoke, EveryScenarioFileLoadsAndRuns) {
     if (e.path().filename().string().find("sweep") != std::string::npos) continue;
     ++count;
     try {
-      const Scenario sc = load_scenario(e.path().string(), planner_catalog(), {{"dynamics", "ideal"}});
+      // Scenarios that give the Box2D backend parameters (scenarios/mismatch/) keep their backend.
+      const bool box2d_keys = !load_scenario(e.path().string(), planner_catalog()).physics.values.empty();
+      const Scenario sc = box2d_keys ? load_scenario(e.path().string(), planner_catalog(), {{"duration", "3"}})
+                                     : load_scenario(e.path().string(), planner_catalog(), {{"dynamics", "ideal"}});
       auto sim = make_simulator(sc);
+      if (box2d_keys) {  // model-mismatch experiments: some are outside the envelope on purpose (docs/dynamics.md)
+        sim->run_until(std::min(sc.duration, 3.0));
+        EXPECT_NEAR(sim->summary().sim_time_s, std::min(sc.duration, 3.0), 1e-9);
+        continue;
+      }
       if (!sc.faults.rogue.empty()) {
         sim->run_until(sc.duration);
         EXPECT_GT(sim->summary().safety.footprint_outside + sim->summary().safety.cannot_stop, 0)

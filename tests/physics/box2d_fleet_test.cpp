@@ -34,3 +34,51 @@ TEST(Box2dFleet, Density05For200sHasNoContactsOrViolations) { run_fleet(200); }
 
 }  // namespace
 }  // namespace hw
+
+namespace hw {
+namespace {
+
+// Issue 17 item 4: a fleet whose bodies are 1-2x heavier than the controller's model (one draw per vehicle) and
+// whose commands act 2 physics steps late. With the robust settings (scenarios/mismatch/robust_20x20.yaml minus
+// the sensor noise) it stays inside the envelope and clean; with the default gains and limits it is outside:
+// the monitor reports an I2/I3 violation first, and Box2D the contacts that follow.
+constexpr const char* kMismatchFleet =
+    "grid: {size: 20, wrap: true}\nvehicles: {count: 100}\ndynamics: box2d\nplanner: {name: aha}\nseed: 3\n"
+    "duration: 30\nmonitor: {margin: true}\n"
+    "physics: {mass_scale: {spread: [1, 2]}, delay_steps: 2";
+constexpr const char* kRobust =
+    ", pos_gain: 100, vel_gain: 20, heading_gain: 100, heading_rate_gain: 20, force_margin: 1.5}\n"
+    "limits: {u_max: 0.5, alpha_max: 3.141592653589793}\n";
+
+TEST(Box2dFleetMismatch, RobustSettingsKeepAHeavyLateFleetClean) {
+  const Scenario sc = parse_scenario(std::string(kMismatchFleet) + kRobust, "robust.yaml", planner_catalog());
+  auto sim = make_simulator(sc);
+  sim->run_until(sc.duration);
+  const RunSummary s = sim->summary();
+  EXPECT_EQ(s.safety.total(), 0);
+  EXPECT_GE(s.min_margin_cells, 0.0);
+  EXPECT_GT(s.missions_completed, 10) << "the fleet hardly moved: the test would prove nothing";
+}
+
+TEST(Box2dFleetMismatch, DefaultSettingsOutsideTheEnvelopeAreCaughtThenCollide) {
+  const Scenario sc = parse_scenario(std::string(kMismatchFleet) + "}\n", "outside.yaml", planner_catalog());
+  auto strict = make_simulator(sc);
+  strict->set_strict(true);
+  std::string first;
+  try {
+    strict->run_until(sc.duration);
+  } catch (const SafetyAbort& e) {
+    first = e.what();
+  }
+  EXPECT_TRUE(first.rfind("I2 violated", 0) == 0 || first.rfind("I3 violated", 0) == 0)
+      << "the monitor, not a contact, must report first: " << first;
+  auto sim = make_simulator(sc);
+  sim->run_until(sc.duration);
+  const RunSummary s = sim->summary();
+  EXPECT_GT(s.safety.footprint_outside + s.safety.cannot_stop, 0);
+  EXPECT_LT(s.min_margin_cells, 0.0);
+  EXPECT_GT(s.safety.vehicle_contacts, 0) << "the violations led to no contact in 30 s";
+}
+
+}  // namespace
+}  // namespace hw

@@ -10,6 +10,7 @@
 #include "src/app/setup.hpp"
 #include "src/app/snapshot.hpp"
 #include "src/app/bench_memory.hpp"
+#include "src/app/lifelong_view.hpp"
 #include "src/app/steady_window.hpp"
 #include "src/core/input_error.hpp"
 
@@ -37,16 +38,9 @@ int do_run(const RunArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_s();
   const auto tick = [&](const Simulator& s) { progress.update(s.world().time); };
-  RunMark warm;  // the fleet's totals at the end of `warmup` (averages cover [warmup, end])
-  bool warmed = !(sc.warmup > 0);
-  const auto run_to = [&](double t) {
-    if (!warmed && t >= sc.warmup) {
-      sim->run_until(sc.warmup, tick);
-      warm = mark_run(*sim, thread_cpu_s() - cpu0);
-      warmed = true;
-    }
-    sim->run_until(t, tick);
-  };
+  // The fleet's totals at the end of `warmup` (averages cover [warmup, end]) and at half time (throughput_window).
+  MarkedRun marked(*sim, sc.warmup, sc.duration, [&] { return thread_cpu_s() - cpu0; });
+  const auto run_to = [&](double t) { marked.run_to(t, tick); };
   try {
     if (!a.snapshot.empty()) {
       run_to(snapshot_time(a.at, sc.duration));
@@ -61,10 +55,11 @@ int do_run(const RunArgs& a) {
   progress.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = run_json(*sim, wall);
+  add_lifelong_view(j, *sim, marked.half());
   const double cpu = thread_cpu_s() - cpu0;
   if (sc.warmup > 0) {
     j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
-    apply_window(j, *sim, warm, cpu);
+    apply_window(j, *sim, marked.warm(), cpu);
   }
   const RunSummary s = sim->summary();
   std::printf("%s: %d vehicles on %dx%d %s, planner %s, dynamics %s, %.0f s simulated in %.2f s wall (%.0fx real time)\n",

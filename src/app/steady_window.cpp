@@ -1,5 +1,7 @@
 #include "src/app/steady_window.hpp"
 
+#include <utility>
+
 namespace hw {
 
 RunMark mark_run(const Simulator& sim, double cpu_s) {
@@ -12,6 +14,30 @@ RunMark mark_run(const Simulator& sim, double cpu_s) {
     m.missions += r.missions;
   }
   return m;
+}
+
+MarkedRun::MarkedRun(Simulator& sim, double warmup, double duration, std::function<double()> cpu)
+    : sim_(sim), cpu_(std::move(cpu)), warm_at_(warmup), half_at_(0.5 * duration), warm_taken_(!(warmup > 0)) {}
+
+void MarkedRun::run_to(double t, const std::function<void(const Simulator&)>& progress) {
+  for (;;) {
+    const bool warm_due = !warm_taken_ && warm_at_ <= t;
+    const bool half_due = !half_taken_ && half_at_ <= t;
+    if (!warm_due && !half_due) break;
+    const bool warm_first = warm_due && (!half_due || warm_at_ <= half_at_);
+    const double at = warm_first ? warm_at_ : half_at_;
+    sim_.run_until(at, progress);
+    const RunMark m = mark_run(sim_, cpu_());
+    if (warm_first) {
+      warm_ = m;
+      warm_taken_ = true;
+    }
+    if (half_due && half_at_ <= at) {  // also taken when both marks fall on the same time
+      half_ = m;
+      half_taken_ = true;
+    }
+  }
+  sim_.run_until(t, progress);
 }
 
 void apply_window(nlohmann::json& j, const Simulator& sim, const RunMark& from, double cpu_now) {

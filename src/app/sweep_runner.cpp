@@ -8,6 +8,7 @@
 
 #include "planning/planner_factory.hpp"
 #include "src/app/bench_memory.hpp"
+#include "src/app/lifelong_view.hpp"
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
 #include "src/app/steady_window.hpp"
@@ -24,18 +25,15 @@ nlohmann::json run_with(const RunJob& job, const std::function<void(double)>& fr
   const auto progress = [&](const Simulator& s) {
     if (frac) frac(s.world().time / sc.duration);
   };
-  RunMark warm;
-  if (sc.warmup > 0) {
-    sim->run_until(sc.warmup, progress);
-    warm = mark_run(*sim, thread_cpu_s() - cpu0);
-  }
-  sim->run_until(sc.duration, progress);
+  MarkedRun marked(*sim, sc.warmup, sc.duration, [&] { return thread_cpu_s() - cpu0; });
+  marked.run_to(sc.duration, progress);
   const double cpu = thread_cpu_s() - cpu0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = run_json(*sim, wall);
+  add_lifelong_view(j, *sim, marked.half());
   j["cpu_time_s"] = cpu;  // CPU time of this run's thread, s
   j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
-  if (sc.warmup > 0) apply_window(j, *sim, warm, cpu);
+  if (sc.warmup > 0) apply_window(j, *sim, marked.warm(), cpu);
   if (!job.json_out.empty()) write_file_atomic(job.json_out, j.dump(2) + "\n");
   return j;
 }

@@ -1,0 +1,92 @@
+// The lifelong-MAPF view of a run (src/app/lifelong_view.*): throughput_window over the last half of the run and
+// missions_by_vehicle {min, median, max}, in `run --json` and in every sweep run JSON.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "src/app/lifelong_view.hpp"
+#include "tests/app/cli_util.hpp"
+
+namespace hw {
+
+TEST(CountSpread, OddEvenAndEmpty) {
+  const CountSpread odd = count_spread({5, 1, 3});
+  EXPECT_EQ(odd.min, 1);
+  EXPECT_DOUBLE_EQ(odd.median, 3.0);
+  EXPECT_EQ(odd.max, 5);
+  const CountSpread even = count_spread({7, 0, 2, 3});  // sorted 0 2 3 7: median (2 + 3) / 2
+  EXPECT_EQ(even.min, 0);
+  EXPECT_DOUBLE_EQ(even.median, 2.5);
+  EXPECT_EQ(even.max, 7);
+  const CountSpread none = count_spread({});
+  EXPECT_EQ(none.min, 0);
+  EXPECT_DOUBLE_EQ(none.median, 0.0);
+  EXPECT_EQ(none.max, 0);
+}
+
+namespace {
+
+// 30 s with timeline samples every 5 s: the sample at 15 s is the half-time mark.
+const char* kRun =
+    "grid: {size: 12}\ndynamics: ideal\nvehicles: {count: 20}\nduration: 30\nseed: 4\n"
+    "monitor: {timeline_period: 5}\n";
+
+// The run JSON's lifelong fields agree with its own timeline and totals.
+void expect_consistent(const nlohmann::json& j) {
+  ASSERT_TRUE(j.contains("throughput_window"));
+  ASSERT_TRUE(j.contains("missions_by_vehicle"));
+  const nlohmann::json& tl = j["timeline"];
+  long at_half = -1, at_end = -1;
+  for (const auto& p : tl) {
+    if (std::abs(p["t"].get<double>() - 15.0) < 1e-9) at_half = p["missions"].get<long>();
+    if (std::abs(p["t"].get<double>() - 30.0) < 1e-9) at_end = p["missions"].get<long>();
+  }
+  ASSERT_GE(at_half, 0);
+  ASSERT_EQ(at_end, j["missions_completed"].get<long>());
+  EXPECT_GT(at_half, 0);  // missions in both halves, so the window differs from the whole run
+  EXPECT_NEAR(j["throughput_window"].get<double>(), (at_end - at_half) / 15.0, 1e-12);
+  const auto& m = j["missions_by_vehicle"];
+  const int n = j["vehicles"].get<int>();
+  const long total = j["missions_completed"].get<long>();
+  EXPECT_LE(m["min"].get<int>(), m["median"].get<double>());
+  EXPECT_LE(m["median"].get<double>(), m["max"].get<int>());
+  EXPECT_LE(static_cast<long>(m["min"].get<int>()) * n, total);
+  EXPECT_GE(static_cast<long>(m["max"].get<int>()) * n, total);
+  EXPECT_LT(m["min"].get<int>(), m["max"].get<int>());  // 20 vehicles in 30 s do not all finish alike
+}
+
+}  // namespace
+
+TEST(LifelongView, RunJsonWindowMatchesItsTimeline) {
+  const auto dir = test::temp_dir("lifelong_run");
+  test::write(dir / "s.yaml", kRun);
+  const auto r = test::highways("run " + (dir / "s.yaml").string() + " --quiet --json " + (dir / "r.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_consistent(nlohmann::json::parse(test::slurp(dir / "r.json")));
+}
+
+TEST(LifelongView, WarmupDoesNotMoveTheHalfTimeMark) {
+  const auto dir = test::temp_dir("lifelong_warm");
+  test::write(dir / "s.yaml", kRun);
+  const auto r = test::highways("run " + (dir / "s.yaml").string() + " --quiet --warmup 20 --json " +
+                                (dir / "r.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::slurp(dir / "r.json"));
+  auto whole = j;
+  whole["missions_completed"] = j["whole_run"]["missions_completed"];  // the timeline covers the whole run
+  expect_consistent(whole);
+}
+
+TEST(LifelongView, SweepRunJsonHasTheFields) {
+  const auto dir = test::temp_dir("lifelong_sweep");
+  test::write(dir / "base.yaml", kRun);
+  test::write(dir / "s_sweep.yaml", "base: base.yaml\nsweep: {seed: [4]}\n");
+  const auto r = test::highways("sweep " + (dir / "s_sweep.yaml").string() + " --quiet --jobs 1 --out " +
+                                (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_consistent(nlohmann::json::parse(test::slurp(dir / "out" / "runs" / "run_0001.json")));
+  const std::string csv = test::slurp(dir / "out" / "results.csv");
+  EXPECT_NE(csv.find("throughput_window"), std::string::npos);
+  EXPECT_NE(csv.find("missions_by_vehicle.median"), std::string::npos);
+}
+
+}  // namespace hw

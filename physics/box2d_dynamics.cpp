@@ -69,6 +69,9 @@ const std::vector<ParamSpec>& box2d_param_specs() {
       {"position_iterations", 3.0, 1.0, 100.0, "Box2D position solver iterations per step"},
       {"sleep", 1.0, 0.0, 1.0,
        "1: a vehicle resting on its goal sleeps (Box2D skips it) until a new goal or a touch wakes it; 0: never"},
+      {"pose_filter", 0.02, 1e-4, 1.0,
+       "with position_noise/heading_noise: the controller's pose estimate follows the measured velocity (odometry) "
+       "and moves this fraction of the way to each noisy pose fix per step; 1: the raw fix, fraction"},
     };
     for (const ParamSpec& m : mismatch_param_specs()) out.push_back(m);
     return out;
@@ -110,6 +113,9 @@ struct MismatchState {
   double inertia = 0.0;             // the controller's (nominal) rotational inertia, kg cell^2
   std::vector<float> pending;       // delayed commands, 3 per step (Fx, Fy, torque), oldest at `head`
   std::size_t head = 0;             // index (in commands) of the oldest pending command
+  double ex = 0.0;                  // the controller's pose estimate (noisy fixes filtered with odometry): x, cells
+  double ey = 0.0;                  // ... y, cells
+  double eth = 0.0;                 // ... heading, rad
 };
 
 struct Box2dDynamics::Impl {
@@ -127,6 +133,7 @@ struct Box2dDynamics::Impl {
   ParamSet params;                 // the backend's parameters (mismatch keys are resolved per vehicle at reset)
   std::vector<MismatchState> mis;  // per vehicle; empty when every body is nominal (the unchanged code path)
   bool noise = false;              // some vehicle reads a noisy pose
+  double pose_filter = 1.0;        // the estimate's step toward each noisy fix (parameter "pose_filter"), fraction
   Rng noise_rng;                   // the sensor-noise stream (seeded from the scenario seed at reset)
 };
 
@@ -170,6 +177,16 @@ Box2dDynamics::Box2dDynamics(const DynamicsDef& def, const ParamSet& params) : i
   impl_->velocity_iterations = static_cast<int>(params.get(sp[5]));
   impl_->position_iterations = static_cast<int>(params.get(sp[6]));
   impl_->sleep = params.get(sp[7]) != 0.0;
+  impl_->pose_filter = params.get(sp[8]);
+  // With sensor noise the body follows its estimate, whose error (an AR(1) of gain k on white noise sigma) has the
+  // standard deviation sigma*sqrt(k/(2-k)): arrival within 3 of those, rest within 10 of those per second.
+  const double sigma = std::max(mismatch_max(params, "position_noise"), mismatch_max(params, "heading_noise"));
+  if (sigma > 0.0) {
+    const double k = impl_->pose_filter;
+    const double est = sigma * std::sqrt(k / (2.0 - k));
+    arrive_tol_ = std::max(kNominalTol, 3.0 * est);
+    rest_tol_ = std::max(kNominalTol, 10.0 * est);
+  }
 }
 
 Box2dDynamics::~Box2dDynamics() = default;
@@ -257,6 +274,10 @@ void Box2dDynamics::reset(std::span<const VehicleState> initial) {
       // The controller's model: the nominal body (density kDensity).
       m.mis[i].mass = b->GetMass() / m.mis[i].m.mass_scale;
       m.mis[i].inertia = b->GetInertia() / m.mis[i].m.mass_scale;
+      // The pose estimate starts at the known start pose (a vehicle is placed, or docked, at a cell centre).
+      m.mis[i].ex = s.x;
+      m.mis[i].ey = s.y;
+      m.mis[i].eth = s.theta;
     }
     m.bodies.push_back(b);
     TrackState t;
@@ -299,15 +320,22 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     const b2Vec2 p = b->GetPosition();
     const b2Vec2 vel = b->GetLinearVelocity();
     if (m.noise) {
-      // The controller reads the pose with noise (the body, the sleep test and the reported state keep the truth).
-      const Mismatch& x = m.mis[i].m;
+      // The controller reads the pose with noise (the body, the sleep test and the reported state keep the truth)
+      // and steers by its estimate: the estimate was advanced by the measured velocity after the last step
+      // (odometry) and now moves the fraction pose_filter of the way to the noisy fix (a complementary filter).
+      MismatchState& ms = m.mis[i];
+      const Mismatch& x = ms.m;
       const double sx = x.position_noise > 0.0 ? x.position_noise * gaussian(m.noise_rng) : 0.0;
       const double sy = x.position_noise > 0.0 ? x.position_noise * gaussian(m.noise_rng) : 0.0;
       const double sth = x.heading_noise > 0.0 ? x.heading_noise * gaussian(m.noise_rng) : 0.0;
-      t.ax = tracking_accel(delta(p.x, prev.x) - sx, t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
-      t.ay = tracking_accel(delta(p.y, prev.y) - sy, t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
-      t.alpha = tracking_accel(prev.theta - b->GetAngle() - sth, t.rth, nth, b->GetAngularVelocity(), dt,
-                               g.heading_gain, g.heading_rate_gain, alpha_lim);
+      const double k = m.pose_filter;
+      ms.ex = grid.wrap_coord(ms.ex + k * (delta(ms.ex, p.x) + sx));
+      ms.ey = grid.wrap_coord(ms.ey + k * (delta(ms.ey, p.y) + sy));
+      ms.eth += k * (b->GetAngle() + sth - ms.eth);
+      t.ax = tracking_accel(delta(ms.ex, prev.x), t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
+      t.ay = tracking_accel(delta(ms.ey, prev.y), t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
+      t.alpha = tracking_accel(prev.theta - ms.eth, t.rth, nth, b->GetAngularVelocity(), dt, g.heading_gain,
+                               g.heading_rate_gain, alpha_lim);
     } else {
       t.ax = tracking_accel(delta(p.x, prev.x), t.rx, nx, vel.x, dt, g.pos_gain, g.vel_gain, a_lim);
       t.ay = tracking_accel(delta(p.y, prev.y), t.ry, ny, vel.y, dt, g.pos_gain, g.vel_gain, a_lim);
@@ -375,6 +403,12 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     }
     const TrackState& t = m.track[i];
     const b2Vec2 vel = b->GetLinearVelocity();
+    if (m.noise) {  // odometry: the estimate moves with the measured velocity (Box2D moved the body by vel*dt)
+      MismatchState& ms = m.mis[i];
+      ms.ex = grid.wrap_coord(ms.ex + vel.x * dt);
+      ms.ey = grid.wrap_coord(ms.ey + vel.y * dt);
+      ms.eth += b->GetAngularVelocity() * dt;
+    }
     VehicleState& s = states[i];
     s.x = p.x;
     s.y = p.y;
@@ -453,6 +487,11 @@ void Box2dDynamics::hash_state(StateHasher& h) const {
     for (const MismatchState& ms : m.mis) {
       h.add(static_cast<std::uint64_t>(ms.head));
       for (float f : ms.pending) h.add(f);
+      if (m.noise) {
+        h.add(ms.ex);
+        h.add(ms.ey);
+        h.add(ms.eth);
+      }
     }
   }
 }

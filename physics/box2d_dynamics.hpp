@@ -37,10 +37,12 @@ class Box2dDynamics final : public Dynamics {
   long vehicle_contacts() const override;
   /// Contacts between a vehicle and an obstacle (static box of a blocked cell) that began so far.
   long obstacle_contacts() const override;
-  /// 1e-3 cells: positions track the reference to about 1e-5 cells.
-  double arrive_tol() const override { return 1e-3; }
-  /// 1e-3 cells/s (rad/s): reported speeds are end-of-step speeds, ~0 at the reference's arrival.
-  double rest_tol() const override { return 1e-3; }
+  /// 1e-3 cells (positions track the reference to about 1e-5 cells), or with sensor noise 3 standard deviations
+  /// of the filtered pose estimate (docs/dynamics.md, "Sensor noise"), cells (rad).
+  double arrive_tol() const override { return arrive_tol_; }
+  /// 1e-3 cells/s (rad/s): reported speeds are end-of-step speeds, ~0 at the reference's arrival; with sensor
+  /// noise 10 standard deviations of the filtered estimate per second, cells/s (rad/s).
+  double rest_tol() const override { return rest_tol_; }
   /// Wall time spent inside b2World::Step so far, s.
   double engine_time_s() const override { return engine_time_s_; }
   /// Largest force magnitude per axis commanded so far divided by m*u_max (1 + margin at saturation).
@@ -61,6 +63,9 @@ class Box2dDynamics final : public Dynamics {
   std::unique_ptr<Impl> impl_;
   double engine_time_s_ = 0.0;
   double peak_force_ratio_ = 0.0;
+  double arrive_tol_ = kNominalTol;  // see arrive_tol(), cells (rad)
+  double rest_tol_ = kNominalTol;    // see rest_tol(), cells/s (rad/s)
+  static constexpr double kNominalTol = 1e-3;  // arrival and rest tolerance without sensor noise
   long awake_body_steps_ = 0;
 };
 

@@ -112,6 +112,21 @@ void check_mismatch(const ParamSet& params) {
   }
 }
 
+double mismatch_max(const ParamSet& params, const std::string& key) {
+  double out = 0.0;
+  if (const auto it = params.values.find(key); it != params.values.end()) {
+    const ParamSet::Entry& e = it->second;
+    if (e.is_list) {
+      for (double v : e.list) out = std::max(out, v);
+    } else {
+      out = std::max(out, e.value);
+    }
+  }
+  if (const auto sp = params.values.find(key + ".spread"); sp != params.values.end() && sp->second.list.size() == 2)
+    out = std::max(out, sp->second.list[1]);
+  return out;
+}
+
 std::vector<Mismatch> resolve_mismatch(const ParamSet& params, int n, std::uint64_t seed) {
   check_mismatch(params);
   std::vector<Mismatch> out(static_cast<std::size_t>(std::max(n, 0)));

@@ -34,6 +34,10 @@ const std::vector<ParamSpec>& mismatch_spread_specs();
 /// a non-integer delay, an empty list, a spread that is not [lo, hi] with lo <= hi.
 void check_mismatch(const ParamSet& params);
 
+/// The largest value key `key` (a mismatch key) takes for any vehicle: the number, the largest list element or the
+/// spread's hi; 0 when absent.
+double mismatch_max(const ParamSet& params, const std::string& key);
+
 /// Per-vehicle values for `n` vehicles. Spread draws come from one stream seeded by `seed`, key by key in the order
 /// of mismatch_param_specs(), vehicle by vehicle (delay_steps draws an integer in [lo, hi]); throws InputError.
 std::vector<Mismatch> resolve_mismatch(const ParamSet& params, int n, std::uint64_t seed);

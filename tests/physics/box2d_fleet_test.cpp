@@ -60,6 +60,45 @@ TEST(Box2dFleetMismatch, RobustSettingsKeepAHeavyLateFleetClean) {
   EXPECT_GT(s.missions_completed, 10) << "the fleet hardly moved: the test would prove nothing";
 }
 
+TEST(Box2dFleetMismatch, RobustSettingsWithSensorNoiseStayCleanAndKeepDelivering) {
+  // The same heavy, late fleet reading its pose with 0.01 cell / 0.01 rad of noise: the filtered estimate and the
+  // noise-scaled arrival tolerances keep it clean and delivering at most a third below the noise-free fleet.
+  const std::string noisy = std::string(kMismatchFleet) + ", position_noise: 0.01, heading_noise: 0.01" + kRobust;
+  const Scenario sc = parse_scenario(noisy, "noisy.yaml", planner_catalog());
+  auto sim = make_simulator(sc);
+  sim->run_until(sc.duration);
+  const RunSummary s = sim->summary();
+  EXPECT_EQ(s.safety.total(), 0);
+  EXPECT_GE(s.min_margin_cells, 0.0);
+  const Scenario quiet = parse_scenario(std::string(kMismatchFleet) + kRobust, "robust.yaml", planner_catalog());
+  auto ref = make_simulator(quiet);
+  ref->run_until(quiet.duration);
+  EXPECT_GT(3 * s.missions_completed, 2 * ref->summary().missions_completed)
+      << s.missions_completed << " missions with noise";
+}
+
+/// Simulated time at which the single vehicle of `yaml` completes its 4th mission, s (or the duration).
+double time_of_fourth_mission(const std::string& yaml) {
+  const Scenario sc = parse_scenario(yaml, "tour.yaml", planner_catalog());
+  auto sim = make_simulator(sc);
+  while (sim->world().vehicles[0].missions < 4 && sim->world().time < sc.duration) sim->step();
+  return sim->world().time;
+}
+
+TEST(Box2dFleetMismatch, SensorNoiseDelaysNoLegEnd) {
+  // One heavy, late vehicle touring a square (4 legs, 4 turns) with 0.01 cell / 0.01 rad of pose noise: the
+  // arrival and rest tolerances follow the filtered estimate's spread, so each leg and turn ends about when the
+  // noise-free one does (with the noise-free 1e-3 tolerances each waits for the jitter to pass inside them).
+  const std::string tour =
+      "grid: {size: 12, wrap: false}\nvehicles: {list: [{start: [2, 2], heading: H, targets: [[8, 2], [8, 8], "
+      "[2, 8], [2, 2]]}]}\ndynamics: box2d\nplanner: {name: aha}\nseed: 5\nduration: 60\n"
+      "physics: {mass_scale: 1.5, delay_steps: 2";
+  const double quiet = time_of_fourth_mission(tour + kRobust);
+  const double noisy = time_of_fourth_mission(tour + ", position_noise: 0.01, heading_noise: 0.01" + kRobust);
+  EXPECT_LT(quiet, 50.0) << "the tour did not finish";
+  EXPECT_LT(noisy, quiet + 0.5) << "noise-free " << quiet;
+}
+
 TEST(Box2dFleetMismatch, DefaultSettingsOutsideTheEnvelopeAreCaughtThenCollide) {
   const Scenario sc = parse_scenario(std::string(kMismatchFleet) + "}\n", "outside.yaml", planner_catalog());
   auto strict = make_simulator(sc);

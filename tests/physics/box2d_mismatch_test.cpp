@@ -177,5 +177,26 @@ TEST(Box2dMismatch, NoiseComesFromItsOwnSeededStreamAndIsHashed) {
   EXPECT_NE(h1.value(), h2.value());
 }
 
+TEST(Box2dMismatch, NoisyPoseIsFilteredWithOdometry) {
+  // A one-cell translation and 1 s at rest (300 steps) with 0.01 cell of noise on every pose fix. The controller
+  // steers by a complementary filter (odometry + pose_filter of each fix): the body stays far closer to the
+  // noise-free run than when it steers by the raw fix (pose_filter 1), while moving and at rest.
+  const auto clean = xs_translating(ParamSet{}, 300);
+  auto worst = [&](const ParamSet& p) {
+    double dev = 0.0;
+    for (int seed = 1; seed <= 3; ++seed) {
+      const auto x = xs_translating(p, 300, static_cast<std::uint64_t>(seed));
+      for (std::size_t k = 0; k < x.size(); ++k) dev = std::max(dev, std::abs(x[k] - clean[k]));
+    }
+    return dev;
+  };
+  ParamSet filtered = one("position_noise", 0.01);
+  ParamSet raw = filtered;
+  raw.values["pose_filter"] = {1.0, 0, 0};
+  const double f = worst(filtered), r = worst(raw);
+  EXPECT_LT(f, 0.005) << "raw " << r;
+  EXPECT_GT(r, 2.0 * f) << "the filter does not filter";
+}
+
 }  // namespace
 }  // namespace hw

@@ -4,6 +4,7 @@
 
 #include "planning/aha_planner.hpp"
 #include "planning/astar_planner.hpp"
+#include "planning/fha_lanes.hpp"
 #include "planning/myopic_planner.hpp"
 #include "planning/rba_planner.hpp"
 #include "planning/whca_planner.hpp"
@@ -63,6 +64,22 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
   return none;
 }
 
+// The cells FHA's lanes must lead to: the map's endpoints when targets are drawn from them, else every free cell;
+// and every explicit target.
+std::vector<int> fha_targets(const Scenario& sc, const Grid& grid) {
+  std::vector<int> t;
+  if (sc.targets == TargetCells::Endpoints && !sc.endpoints.empty()) {
+    t = sc.endpoints;
+  } else {
+    for (int c = 0; c < grid.cells(); ++c)
+      if (!grid.blocked(grid.cell(c))) t.push_back(c);
+  }
+  for (const VehicleDef& v : sc.vehicles)
+    for (const Cell& c : v.targets)
+      if (grid.inside(c) && !grid.blocked(c)) t.push_back(grid.index(c));
+  return t;
+}
+
 }  // namespace
 
 std::vector<std::string> planner_names() { return {"astar", "myopic", "rba", "fha", "aha", "whca"}; }
@@ -120,7 +137,18 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
       throw InputError(where, sc.planner.line, sc.planner.col,
                        "planner 'fha' needs an even grid size on a torus (one-way lanes alternate by parity), got " +
                            std::to_string(sc.grid_size));
-    return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), true);
+    const Grid grid = sc.make_grid();
+    LaneGap gap;
+    const std::optional<LaneRule> rule = choose_lane_rule(grid, fha_targets(sc, grid), &gap);
+    if (!rule) {
+      const Cell a = grid.cell(gap.from), b = grid.cell(gap.target);
+      throw InputError(where, sc.planner.line, sc.planner.col,
+                       "planner 'fha': no one-way lane layout serves this floor: under the lanes derived from the map, "
+                       "target [" + std::to_string(b.i) + ", " + std::to_string(b.j) +
+                           "] cannot be reached from free cell [" + std::to_string(a.i) + ", " + std::to_string(a.j) +
+                           "] (a dead end or a one-cell passage needs two-way traffic)");
+    }
+    return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), *rule);
   }
   if (name == "aha") {
     AhaParams a;

@@ -12,8 +12,8 @@ struct ReservedCells {
   Cell start;
   double delta;
   double horizon;
-  bool one_way;
-  bool admit(int from, int, Decision d) const { return !one_way || lane_allows(hub.grid(), from, d); }
+  const FhaLanes* lanes;  // null: two-way everywhere (RBA)
+  bool admit(int from, int, Decision d) const { return !lanes || lanes->allows(from, d); }
   double penalty(const StepQuery& q) const {
     if (!is_move(q.d)) return 0.0;
     double p = congestion_cost(hub, q.to, q.d);
@@ -29,7 +29,12 @@ PlanResult RbaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   SearchSpec spec;
   spec.start = req.start;
   spec.goal = req.goal;
-  const ReservedCells policy{hub, req.vehicle, req.start.cell, delta_ * req.cost_scale, horizon_, one_way_};
+  if (rule_ && (!lanes_ || lanes_grid_ != hub.grid().id())) {
+    lanes_.emplace(hub.grid(), *rule_);
+    lanes_grid_ = hub.grid().id();
+  }
+  const ReservedCells policy{hub, req.vehicle, req.start.cell, delta_ * req.cost_scale, horizon_,
+                             rule_ ? &*lanes_ : nullptr};
   engine_.search(hub.grid(), req.limits, spec, policy, result_);
   return to_plan_result(hub.grid(), req, result_);
 }

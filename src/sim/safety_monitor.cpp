@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "src/core/bang_bang.hpp"
-#include "src/core/footprint.hpp"
+#include "src/sim/worker_pool.hpp"
 
 namespace hw {
 namespace {
@@ -37,6 +37,50 @@ std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>
 std::string SafetyMonitor::check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
                                        const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
   return check_impl([&lists](int v) { return std::span<const int>(lists[v]); }, version, states, time, counts);
+}
+
+bool SafetyMonitor::owned(int v, int i, int j) const {
+  const int c = box_cell_index(*grid_, i, j);
+  return c >= 0 && seen_step_[c] == step_ && seen_[c] == v;
+}
+
+// The footprint's range b (at heading theta), all of whose cells v's list holds (by the map), extended cell by cell
+// along the axis of travel while the next column (row) of the range is held too; at most one lap of a torus long.
+SafetyMonitor::Run SafetyMonitor::make_run(int v, const CellBox& b, double theta) const {
+  Run r;
+  for (int j = b.j0; j <= b.j1; ++j)
+    for (int i = b.i0; i <= b.i1; ++i)
+      if (!owned(v, i, j)) return r;  // the map disagrees (an I1 conflict overwrote it): no run
+  r.i0 = b.i0;
+  r.i1 = b.i1;
+  r.j0 = b.j0;
+  r.j1 = b.j1;
+  const bool along_x = orient_of(theta) == Orient::H;
+  const int lap = along_x ? grid_->width() : grid_->height();
+  auto column = [&](int i) {
+    for (int j = r.j0; j <= r.j1; ++j)
+      if (!owned(v, i, j)) return false;
+    return true;
+  };
+  auto row = [&](int j) {
+    for (int i = r.i0; i <= r.i1; ++i)
+      if (!owned(v, i, j)) return false;
+    return true;
+  };
+  if (along_x) {
+    while (r.i1 - r.i0 + 1 < lap && column(r.i1 + 1)) ++r.i1;
+    while (r.i1 - r.i0 + 1 < lap && column(r.i0 - 1)) --r.i0;
+  } else {
+    while (r.j1 - r.j0 + 1 < lap && row(r.j1 + 1)) ++r.j1;
+    while (r.j1 - r.j0 + 1 < lap && row(r.j0 - 1)) --r.j0;
+  }
+  r.x0 = r.i0;
+  r.x1 = r.i1 + 1.0;
+  r.y0 = r.j0;
+  r.y1 = r.j1 + 1.0;
+  r.theta = theta;
+  footprint_half_extents(fp_, theta, r.hx, r.hy);
+  return r;
 }
 
 template <class Reserved>
@@ -82,6 +126,79 @@ double SafetyMonitor::margin(const Reserved& reserved, int v, double x, double y
   return inside ? std::max(m, 0.0) : std::min(m, -kFootprintSlack);
 }
 
+// The exact path: every cell of the footprint's range against the cell -> vehicle map built from the lists; on a
+// miss (or an I1 conflict that overwrote the map) the exact list-based check.
+template <class Reserved>
+bool SafetyMonitor::box_inside(const Reserved& reserved, int v, double x, double y, double theta,
+                               std::vector<int>& scratch) const {
+  const CellBox b = footprint_box(fp_, x, y, theta);
+  bool fast = true;
+  for (int j = b.j0; j <= b.j1 && fast; ++j) {
+    for (int i = b.i0; i <= b.i1; ++i) {
+      const int c = box_cell_index(*grid_, i, j);
+      if (c < 0 || seen_step_[c] != step_ || seen_[c] != v) {
+        fast = false;
+        break;
+      }
+    }
+  }
+  if (fast) return true;
+  footprint_cells(*grid_, fp_, x, y, theta, scratch);
+  const auto mine = reserved(v);
+  for (int c : scratch)
+    if (c < 0 || std::find(mine.begin(), mine.end(), c) == mine.end()) return false;
+  return true;
+}
+
+template <class Reserved>
+long SafetyMonitor::check_range(const Reserved& reserved, const std::vector<VehicleState>& states, bool rebuilt,
+                                int begin, int end, std::vector<int>& scratch) {
+  long walks = 0;
+  for (int v = begin; v < end; ++v) {
+    const VehicleState& s = states[v];
+    const bool list_changed = rebuilt && list_step_[v] == step_;
+    Run& run = runs_[v];
+    if (list_changed || !fast_) run = Run{};
+    // A vehicle at rest at the same pose, with an unchanged list, gives the same answer as last step.
+    const VehicleState& l = last_[v];
+    if (fast_ && !list_changed && last_ok_[v] == 3 && s.v == 0.0 && s.omega == 0.0 && s.x == l.x && s.y == l.y &&
+        s.theta == l.theta) {
+      continue;
+    }
+    last_[v] = s;
+    std::uint8_t ok = 0;
+    const bool along_x = orient_of(s.theta) == Orient::H;
+    const double stop = std::copysign(braking_distance(s.v, Axis1D{lim_.v_max, lim_.u_max}), s.v);  // signed, cells
+    const double sx = s.x + (along_x ? stop : 0.0), sy = s.y + (along_x ? 0.0 : stop);
+    if (s.theta == run.theta) {
+      // The fast path: the pose and the stop pose against the run, four comparisons each.
+      if (run.contains_at(s.x, s.y)) ok |= 1;
+      if (stop == 0.0 || run.contains_at(sx, sy)) ok |= 2;
+    } else if (run.i0 <= run.i1) {
+      // A new heading (turning): the footprint's range against the run.
+      if (run.contains(footprint_box(fp_, s.x, s.y, s.theta))) ok |= 1;
+      if (stop == 0.0 || run.contains(footprint_box(fp_, sx, sy, s.theta))) ok |= 2;
+    }
+    // I2: footprint inside own reserved cells.
+    if (!(ok & 1) && (++walks, box_inside(reserved, v, s.x, s.y, s.theta, scratch))) {
+      ok |= 1;
+      if (fast_) run = make_run(v, footprint_box(fp_, s.x, s.y, s.theta), s.theta);
+    }
+    // I3: the full-braking stop pose is inside own reserved cells.
+    if (stop == 0.0) {
+      ok |= 2;
+    } else if (!(ok & 2) && (++walks, box_inside(reserved, v, sx, sy, s.theta, scratch))) {
+      ok |= 2;
+    }
+    if (margin_on_) {  // serial only (see set_margin)
+      min_margin_ = std::min(min_margin_, margin(reserved, v, s.x, s.y, s.theta, ok & 1));
+      if (stop != 0.0) min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, ok & 2));
+    }
+    last_ok_[v] = ok;
+  }
+  return walks;
+}
+
 template <class Reserved>
 std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t version,
                                       const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
@@ -90,8 +207,16 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
     if (first.empty()) first = s;
   };
   const int n = static_cast<int>(states.size());
+  if (last_.size() != states.size()) {
+    last_.assign(states.size(), VehicleState{-1e300, -1e300, 0, 0, 0});
+    last_ok_.assign(states.size(), 0);
+    lists_.assign(states.size(), {});
+    list_step_.assign(states.size(), -1);
+    runs_.assign(states.size(), Run{});
+    hub_version_ = ~0ull;
+  }
   // I1: reserved sets disjoint. The lists change only when the hub's version does: rebuild the cell -> vehicle
-  // map then, and count the conflicts found at every step they persist.
+  // map then, note which vehicles' lists changed, and count the conflicts found at every step they persist.
   const bool rebuilt = version != hub_version_;
   if (rebuilt) {
     hub_version_ = version;
@@ -99,7 +224,12 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
     overlaps_ = 0;
     overlap_text_.clear();
     for (int v = 0; v < n; ++v) {
-      for (int c : reserved(v)) {
+      const auto mine = reserved(v);
+      if (!std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) {
+        lists_[v].assign(mine.begin(), mine.end());
+        list_step_[v] = step_;
+      }
+      for (int c : mine) {
         if (seen_step_[c] == step_ && seen_[c] != v) {
           ++overlaps_;
           if (overlap_text_.empty()) {
@@ -116,73 +246,42 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
   }
   counts.reservation_overlaps += overlaps_;
   if (overlaps_ > 0) note(overlap_text_);
-  if (last_.size() != states.size()) {
-    last_.assign(states.size(), VehicleState{-1e300, -1e300, 0, 0, 0});
-    last_ok_.assign(states.size(), 0);
+  // I2 and I3 per vehicle (in vehicle ranges on the pool's threads), then counted and described in vehicle order.
+  if (pool_ != nullptr && pool_->parts() > 1 && !margin_on_) {
+    scratch_.resize(static_cast<std::size_t>(pool_->parts()));
+    part_walks_.assign(static_cast<std::size_t>(pool_->parts()), 0);
+    pool_->run(
+        n,
+        [&](int begin, int end, int part) {
+          part_walks_[part] = check_range(reserved, states, rebuilt, begin, end, scratch_[part]);
+        },
+        min_per_thread_);
+    for (long w : part_walks_) walks_ += w;
+  } else {
+    walks_ += check_range(reserved, states, rebuilt, 0, n, cells_);
   }
-  auto inside = [&](int v, const std::vector<int>& cells) {
-    const auto mine = reserved(v);
-    for (int c : cells)
-      if (c < 0 || std::find(mine.begin(), mine.end(), c) == mine.end()) return false;
-    return true;
-  };
-  // Fast check against the cell -> vehicle map built from the reservation lists above; on a miss (or an I1
-  // conflict that overwrote the map) fall back to the exact list-based check.
-  auto box_inside = [&](int v, double x, double y, double theta) {
-    const CellBox b = footprint_box(fp_, x, y, theta);
-    bool fast = true;
-    for (int j = b.j0; j <= b.j1 && fast; ++j) {
-      for (int i = b.i0; i <= b.i1; ++i) {
-        const int c = box_cell_index(*grid_, i, j);
-        if (c < 0 || seen_step_[c] != step_ || seen_[c] != v) {
-          fast = false;
-          break;
-        }
-      }
-    }
-    if (fast) return true;
-    footprint_cells(*grid_, fp_, x, y, theta, cells_);
-    return inside(v, cells_);
-  };
   for (int v = 0; v < n; ++v) {
+    if (last_ok_[v] == 3) continue;
     const VehicleState& s = states[v];
-    // A vehicle at rest at the same pose, with unchanged reservations, gives the same answer as last step.
-    const VehicleState& l = last_[v];
-    if (!rebuilt && last_ok_[v] == 3 && s.v == 0.0 && s.omega == 0.0 && s.x == l.x && s.y == l.y &&
-        s.theta == l.theta) {
-      continue;
-    }
-    last_[v] = s;
-    last_ok_[v] = 3;
-    // I2: footprint inside own reserved cells.
-    const bool in2 = box_inside(v, s.x, s.y, s.theta);
-    if (margin_on_) min_margin_ = std::min(min_margin_, margin(reserved, v, s.x, s.y, s.theta, in2));
-    if (!in2) {
-      last_ok_[v] &= ~1;
+    if (!(last_ok_[v] & 1)) {
       footprint_cells(*grid_, fp_, s.x, s.y, s.theta, cells_);
       ++counts.footprint_outside;
       std::ostringstream os;
       os << "I2 violated at t=" << time << " s: vehicle " << v << " at (" << s.x << ", " << s.y
-         << ") covers cells " << cells_text(*grid_, cells_) << " but holds " << cells_text(*grid_, {reserved(v).begin(), reserved(v).end()});
+         << ") covers cells " << cells_text(*grid_, cells_) << " but holds "
+         << cells_text(*grid_, {reserved(v).begin(), reserved(v).end()});
       note(os.str());
     }
-    // I3: the full-braking stop pose is inside own reserved cells.
-    const double stop = std::copysign(braking_distance(s.v, Axis1D{lim_.v_max, lim_.u_max}), s.v);  // signed, cells
-    if (stop != 0.0) {
+    if (!(last_ok_[v] & 2)) {
+      const double stop = std::copysign(braking_distance(s.v, Axis1D{lim_.v_max, lim_.u_max}), s.v);
       const bool along_x = orient_of(s.theta) == Orient::H;
-      const double sx = s.x + (along_x ? stop : 0.0), sy = s.y + (along_x ? 0.0 : stop);
-      const bool in3 = box_inside(v, sx, sy, s.theta);
-      if (margin_on_) min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, in3));
-      if (!in3) {
-        last_ok_[v] &= ~2;
-        footprint_cells(*grid_, fp_, sx, sy, s.theta, cells_);
-        ++counts.cannot_stop;
-        std::ostringstream os;
-        os << "I3 violated at t=" << time << " s: vehicle " << v << " at (" << s.x << ", " << s.y << ") speed " << s.v
-           << " would stop over cells " << cells_text(*grid_, cells_) << " but holds "
-           << cells_text(*grid_, {reserved(v).begin(), reserved(v).end()});
-        note(os.str());
-      }
+      footprint_cells(*grid_, fp_, s.x + (along_x ? stop : 0.0), s.y + (along_x ? 0.0 : stop), s.theta, cells_);
+      ++counts.cannot_stop;
+      std::ostringstream os;
+      os << "I3 violated at t=" << time << " s: vehicle " << v << " at (" << s.x << ", " << s.y << ") speed " << s.v
+         << " would stop over cells " << cells_text(*grid_, cells_) << " but holds "
+         << cells_text(*grid_, {reserved(v).begin(), reserved(v).end()});
+      note(os.str());
     }
   }
   return first;

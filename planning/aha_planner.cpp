@@ -6,6 +6,7 @@
 
 #include "planning/encounter.hpp"
 #include "planning/plan_builder.hpp"
+#include "planning/yield_constraint.hpp"
 
 namespace hw {
 
@@ -51,6 +52,13 @@ struct Encounters {
   double now;
   double scale;
   AhaPlanner::Scratch* scratch;  // this plan's relevant stays per cell, filled on first use
+  std::span<const int> yield_to = {};  // stall priority: vehicles whose stays are hard constraints
+  const Limits* lim = nullptr;          // for the yield test (set when yield_to is not empty)
+  YieldTest yield = {};
+  // A hard constraint (stall priority): a step meeting a vehicle yielded to.
+  double yield_cost(const StepQuery& q) const {
+    return !yield_to.empty() && yield_conflict(hub, yield_to, *lim, yield, self, now, q) ? kYieldBlocked : 0.0;
+  }
   bool admit(int, int, Decision) const { return true; }
   // The other vehicles' stays in `cell` (index order) that can overlap some query of this plan: every query
   // window lies in [lo_min, hi_max], so the stays left out fail aha_encounter_cost's overlap test anyway.
@@ -86,10 +94,19 @@ struct Encounters {
   }
   // Resting in the goal after arriving (until the next mission's plan, assumed final_hold).
   double final_stay(int cell, Decision d_in, double t) const {
-    if (scale <= 0.0 || t > p.horizon) return 0.0;
+    if (t > p.horizon) return 0.0;
+    double c = 0.0;
+    if (!yield_to.empty()) {
+      StepQuery q;
+      q.from = q.to = cell;
+      q.t0 = q.t_from = t;
+      q.t1 = q.t_next = t + p.final_hold;
+      c = yield_cost(q);
+    }
+    if (scale <= 0.0) return c;
     const auto st = near(cell);
-    return scale * encounter_sum(p, st.begin(), st.end(), Decision::Wait, d_in, (now + t) - p.time_tol,
-                                 (now + t + p.final_hold) + p.time_tol);
+    return c + scale * encounter_sum(p, st.begin(), st.end(), Decision::Wait, d_in, (now + t) - p.time_tol,
+                                     (now + t + p.final_hold) + p.time_tol);
   }
 };
 
@@ -149,7 +166,12 @@ PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
     scratch_.gen = 1;
   }
   scratch_.stays.clear();
-  engine_.search(hub.grid(), req.limits, spec, Encounters{hub, p_, req.vehicle, req.now, req.cost_scale, &scratch_}, result_);
+  // Stall priority: a vehicle with priority ignores the encounters with the others (they yield to it); the vehicles
+  // it yields to are hard constraints within the horizon.
+  const double scale = req.priority ? 0.0 : req.cost_scale;
+  Encounters pol{hub, p_, req.vehicle, req.now, scale, &scratch_, req.yield_to, &req.limits,
+                 YieldTest{p_.horizon, p_.time_tol, p_.final_hold, hub.grid().index(req.start.cell)}};
+  engine_.search(hub.grid(), req.limits, spec, pol, result_);
   return to_plan_result(hub.grid(), req, result_);
 }
 

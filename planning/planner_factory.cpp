@@ -47,6 +47,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"horizon", 20.0, 0.0, 1000.0, "encounters are priced and waits planned only this far ahead, s"},
       {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound in expanded nodes; beyond it the vehicle waits, retries"},
+      {"priority_after", 10.0, 0.0, 1e6,
+       "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
   };
   if (name == "myopic") return myopic;
   if (name == "rba" || name == "fha") return rba;
@@ -58,6 +60,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
       {"reserved_hold", 1.0, 0.0, 1e6, "cells reserved by others at planning time count as taken this long, s"},
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound; beyond it the vehicle takes the plain shortest path"},
+      {"priority_after", 10.0, 0.0, 1e6,
+       "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
   };
   if (name == "aha") return aha;
   if (name == "whca") return whca;
@@ -130,6 +134,7 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
   options.congestion_c_max = get("congestion.c_max");
   options.iterative_rounds = static_cast<int>(get("iterative.rounds"));
   options.iterative_step = get("iterative.step");
+  options.priority_after = name == "aha" || name == "whca" ? get("priority_after") : 0.0;
   if (name == "myopic") return std::make_unique<MyopicPlanner>(get("delta"));
   if (name == "rba") return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), false);
   if (name == "fha") {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planning/plan_builder.hpp"
+#include "planning/yield_constraint.hpp"
 
 namespace hw {
 namespace {
@@ -18,8 +19,15 @@ struct Constraints {
   const Limits& lim;
   int self;
   double now;
+  std::span<const int> yield_to = {};  // stall priority: vehicles whose stays are hard constraints above all others
+  bool priority = false;               // stall priority: the others (not in yield_to) are ignored
+  int start = -1;                      // start cell (dense), for the yield test's grace
   bool admit(int, int, Decision) const { return true; }
   double penalty(const StepQuery& q) const {
+    double c = congestion_cost(hub, q.to, q.d);
+    if (!yield_to.empty() && yield_conflict(hub, yield_to, lim, YieldTest{p.window, p.margin, p.final_hold, start}, self, now, q))
+      c += kYieldBlocked;
+    if (priority) return c;
     bool hit = whca_conflict(hub, p, lim, self, now, q);
     if (!hit && is_move(q.d)) {
       // The cell being left stays occupied until the centre of the next one is reached (from rest: plus the
@@ -31,7 +39,7 @@ struct Constraints {
       back.t1 = q.t0;
       hit = back.t0 >= 0.0 && whca_conflict(hub, p, lim, self, now, back);
     }
-    return congestion_cost(hub, q.to, q.d) + (hit ? kBlocked : 0.0);
+    return c + (hit ? kBlocked : 0.0);
   }
 };
 
@@ -84,7 +92,7 @@ PlanResult WhcaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   spec.horizon = p_.window;
   spec.max_expansions = p_.max_expansions;
   fell_back_ = false;
-  engine_.search(grid, req.limits, spec, Constraints{hub, p_, req.limits, req.vehicle, req.now}, result_);
+  engine_.search(grid, req.limits, spec, Constraints{hub, p_, req.limits, req.vehicle, req.now, req.yield_to, req.priority, grid.index(req.start.cell)}, result_);
   long expanded = 0;  // nodes of a windowed search that was given up
   if (result_.found && result_.cost >= kBlocked) {
     // Boxed in within the window (e.g. by paths planned before it through its own cell): keep the path with the

@@ -1,5 +1,6 @@
 #pragma once
 /// \file Interface of the grid planners: plan(request, hub view) -> discrete trajectory.
+#include <span>
 #include <string_view>
 
 #include "src/core/hub.hpp"
@@ -18,6 +19,11 @@ struct PlanRequest {
   VehicleState state;          ///< its continuous state at planning time
   Limits limits;               ///< dynamic limits (for the timing model)
   double cost_scale = 1.0;     ///< iterative planning: factor on conflict costs in this round, 0..1
+  /// Stall priority: vehicles whose published trajectories this plan must keep clear of (hard constraints, highest
+  /// priority first; empty: none). Planners that do not know it (all but aha and whca) ignore it.
+  std::span<const int> yield_to;
+  /// Stall priority: this vehicle has priority; the vehicles not in `yield_to` are ignored (they yield to it).
+  bool priority = false;
 };
 
 /// A planner's answer.
@@ -35,6 +41,7 @@ struct PlannerOptions {
   double congestion_c_max = 2.0;   ///< c_max: congestion level of a cell with a stopped vehicle, s
   int iterative_rounds = 1;        ///< planning rounds for vehicles planning in the same hub round (1 = off)
   double iterative_step = 0.0;     ///< factor added to conflict costs each round (0: 1/(rounds-1)); last round 1
+  double priority_after = 0.0;     ///< stall priority: a vehicle without progress this long gets priority, s (0: off)
 };
 
 /// A grid planner. The hub is read-only: planners never reserve.

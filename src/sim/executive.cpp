@@ -118,6 +118,33 @@ void adopt_plan(const SimModel& m, WorldState& w, int v, PlanResult res, Discret
   start_segment(m, w, v);
 }
 
+bool end_at_next_stop(WorldState& w, int v) {
+  VehicleRuntime& r = w.vehicles[v];
+  std::size_t end = 0;  // index of the step to end at
+  if (r.mode == Mode::Moving) {
+    end = r.leg_end;
+  } else if (r.mode == Mode::Rotating) {
+    end = r.k + 1;
+  } else {
+    return false;
+  }
+  auto& st = r.traj.steps;
+  if (end + 1 >= st.size()) return false;
+  st.resize(end + 1);
+  st.back().d = Decision::Wait;
+  st.back().wait = 0.0;
+  const std::size_t off = w.pub_offset[v];
+  const Trajectory& pub = w.hub.trajectory(v);
+  if (end >= off && end - off < pub.steps.size()) {
+    Trajectory cut;
+    cut.steps.assign(pub.steps.begin(), pub.steps.begin() + static_cast<std::ptrdiff_t>(end - off + 1));
+    cut.steps.back().d = Decision::Wait;
+    cut.steps.back().wait = 0.0;
+    w.hub.publish(v, std::move(cut));
+  }
+  return true;
+}
+
 void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals) {
   for (int v = 0; v < m.sc.vehicle_count; ++v) {
     const VehicleRuntime& r = w.vehicles[v];

@@ -35,6 +35,11 @@ void publish_draft(WorldState& w, int v, PlanResult res);
 /// vehicle waits where it is and retries after t-hat.
 void adopt_plan(const SimModel& m, WorldState& w, int v, PlanResult res, DiscreteState start);
 
+/// Ends vehicle v's trajectory (executed and published copy) at its next stop: the break point of the leg it is
+/// driving, or the end of the turn it is making; there it finishes the trajectory (Idle) and plans again. Returns
+/// false (and changes nothing) when it is doing neither or its trajectory already ends there.
+bool end_at_next_stop(WorldState& w, int v);
+
 /// Controllers: fills `goals` (one per vehicle) with what each vehicle asks of the dynamics this step.
 void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals);
 

@@ -58,9 +58,22 @@ void Simulator::hub_round() {
   // Planning phase: congestion levels, fresh estimates of held-up vehicles, then the vehicles that plan.
   if (opt_.congestion) congestion_.update(model_, w_, occupant_cells_);
   for (int v = 0; v < sc_.vehicle_count; ++v) refresh_estimate(model_, w_, v);
+  // Stall priority: the priority vehicles plan first (highest first), when they want to or have not planned with
+  // priority yet; one that cannot plan now stops at its next stop and plans there.
+  const bool prio = opt_.priority_after > 0.0;
+  if (prio) priority_.update(model_, w_, opt_.priority_after);
   planning_.clear();
+  if (prio) {
+    for (int v : priority_.order()) {
+      if (wants_plan(model_, w_, v) || (!w_.vehicles[v].priority_planned && can_plan_now(w_, v))) {
+        planning_.push_back(v);
+      } else if (!w_.vehicles[v].priority_planned) {
+        end_at_next_stop(w_, v);
+      }
+    }
+  }
   for (int v = 0; v < sc_.vehicle_count; ++v)
-    if (wants_plan(model_, w_, v)) planning_.push_back(v);
+    if ((!prio || priority_.rank(v) < 0) && wants_plan(model_, w_, v)) planning_.push_back(v);
   // Iterative planning (paper Sec. 6): vehicles planning in the same round first plan and publish with the
   // conflict costs scaled down, then again with the costs raised a step each round; the last round is binding.
   const int rounds = planning_.size() >= 2 ? opt_.iterative_rounds : 1;
@@ -75,12 +88,50 @@ void Simulator::hub_round() {
     reservations_.reserve(model_, w_, v);
     reservations_.claim_after_turn(model_, w_, v);
   }
+  if (prio && !priority_.order().empty()) yield_to_priority();
   // Reservation phase: the late hub's answers, then every active vehicle in order.
   process_due_requests(w_);
   for (int v = 0; v < sc_.vehicle_count; ++v)
     if (w_.vehicles[v].active) reservations_.reserve(model_, w_, v);
   if (w_.round % kStallCheckRounds == 0) update_stalls(model_, w_);
   ++w_.round;
+}
+
+// Stall priority: every vehicle whose published trajectory meets a priority vehicle's re-plans now with the priority
+// vehicles as hard constraints (at most kMaxYieldPlans a round, each at most once per t-hat); one that cannot plan
+// now stops at its next stop and re-plans there.
+void Simulator::yield_to_priority() {
+  priority_.record_paths(model_, w_);
+  priority_.find_yielders(model_, w_, yielders_);
+  int planned = 0, pushes = 0;
+  for (const Yielder& y : yielders_) {
+    const int x = y.vehicle;
+    VehicleRuntime& r = w_.vehicles[x];
+    if (!r.active) continue;
+    if (!can_plan_now(w_, x)) {
+      // Its plan did not know of the priority vehicle: it stops at its next stop and plans there.
+      if (w_.time >= r.yield_after && end_at_next_stop(w_, x)) r.yield_after = w_.time + opt_.replan_after;
+      continue;
+    }
+    // On the priority vehicle's path: pushed off it (ahead of it where it must); otherwise a plan around it.
+    PlanResult pushed;
+    if (pushes < kMaxPushes && priority_.plan_refuge(model_, w_, x, y.to, pushed.trajectory)) {
+      const VehicleState& s = w_.states[x];
+      pushed.found = true;
+      adopt_plan(model_, w_, x, std::move(pushed), {grid_.cell_at(s.x, s.y), orient_of(s.theta)});
+      // It keeps the push (is neither stopped nor re-planned for priority) until it has waited in its refuge.
+      r.priority_planned = true;
+      r.yield_after = w_.time + opt_.replan_after;
+      ++pushes;
+    } else if (w_.time >= r.yield_after && planned < kMaxYieldPlans) {
+      plan(x, 1.0, true);
+      ++planned;
+    } else {
+      continue;
+    }
+    reservations_.reserve(model_, w_, x);
+    reservations_.claim_after_turn(model_, w_, x);
+  }
 }
 
 void Simulator::plan(int v, double cost_scale, bool commit) {
@@ -93,6 +144,12 @@ void Simulator::plan(int v, double cost_scale, bool commit) {
   req.state = s;
   req.limits = sc_.limits;
   req.cost_scale = cost_scale;
+  if (opt_.priority_after > 0.0) {
+    req.yield_to = priority_.yield_to(v);
+    req.priority = priority_.rank(v) >= 0;
+    if (commit && req.priority) w_.vehicles[v].priority_planned = true;
+    if (commit && !req.yield_to.empty()) w_.vehicles[v].yield_after = w_.time + opt_.replan_after;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res = planner_->plan(req, w_.hub);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();

@@ -18,6 +18,7 @@
 #include "src/sim/congestion.hpp"
 #include "src/sim/reservations.hpp"
 #include "src/sim/safety_monitor.hpp"
+#include "src/sim/stall_priority.hpp"
 #include "src/sim/sim_model.hpp"
 #include "src/sim/world_state.hpp"
 
@@ -85,6 +86,7 @@ class Simulator {
  private:
   void hub_round();
   void plan(int v, double cost_scale, bool commit);
+  void yield_to_priority();
   void sample_timeline();
 
   Scenario sc_;
@@ -103,6 +105,8 @@ class Simulator {
   std::vector<VehicleState> before_;    // scratch: states before the dynamics step
   std::vector<int> occupant_cells_;     // scratch: cell (dense) of each vehicle's centre this round
   std::vector<int> planning_;           // scratch: vehicles that plan in this hub round
+  StallPriority priority_;              // stall priority of this hub round
+  std::vector<Yielder> yielders_;           // scratch: vehicles that must yield to a priority vehicle
 };
 
 }  // namespace hw

@@ -56,6 +56,8 @@ void add_runtime(StateHasher& h, const VehicleRuntime& r) {
   h.add(r.best_distance);
   h.add(r.last_progress);
   h.add(r.stall_event);
+  h.add(r.priority_planned);
+  h.add(r.yield_after);
 }
 
 // The space-time index in its stored order: a cell lists its stays in publish order, which depends on the history

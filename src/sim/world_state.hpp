@@ -54,6 +54,8 @@ struct VehicleRuntime {
   int best_distance = 0;        ///< stall detector: closest Manhattan distance to the target so far, cells
   double last_progress = 0.0;   ///< stall detector: last time it got closer to its target (or was inactive), s
   int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1
+  bool priority_planned = false; ///< stall priority: has planned with priority since it last got priority
+  double yield_after = 0.0;     ///< stall priority: earliest time of its next re-plan to yield to a priority vehicle, s
 };
 
 /// A group of vehicles that made no progress for `monitor.stall_after` seconds.

@@ -74,18 +74,18 @@ struct Recorded {
 
 // Recorded final-state hashes of kFaultyFleet (see the file comment for re-recording).
 constexpr Recorded kFleetHashes[] = {
-    {"astar", "ideal", 0xed69089ec68f0d7bull},
-    {"astar", "box2d", 0x68fd3cca887d3758ull},
-    {"myopic", "ideal", 0x8b04ccb620cc8e01ull},
-    {"myopic", "box2d", 0x7191f8074a021d12ull},
-    {"rba", "ideal", 0xdd9bec06a74d67f1ull},
-    {"rba", "box2d", 0x39272c7ed264557eull},
-    {"fha", "ideal", 0xdab70536edf50a69ull},
-    {"fha", "box2d", 0xe5b562e00457a953ull},
-    {"aha", "ideal", 0x235bd5465c68f66aull},
-    {"aha", "box2d", 0xbcab188be3945325ull},
-    {"whca", "ideal", 0xdb144ed156e2b14aull},
-    {"whca", "box2d", 0x2a98d2c0794792f4ull},
+    {"astar", "ideal", 0x152dd2343276d4f9ull},
+    {"astar", "box2d", 0x5543bee34b813ea8ull},
+    {"myopic", "ideal", 0x7b54a622c83c3fa9ull},
+    {"myopic", "box2d", 0x7a1c057a3b0ab82aull},
+    {"rba", "ideal", 0x6bc60223928c3461ull},
+    {"rba", "box2d", 0x74b533f8271e502aull},
+    {"fha", "ideal", 0x3267408626c8a805ull},
+    {"fha", "box2d", 0x5c2ed7fc0d1ec50full},
+    {"aha", "ideal", 0x3b220a3ea7b8f74aull},
+    {"aha", "box2d", 0x8f43a2bcbc1a8f25ull},
+    {"whca", "ideal", 0xfc1725baee1a6cb6ull},
+    {"whca", "box2d", 0xe740fbcadb825332ull},
 };
 
 struct FleetRun {
@@ -135,8 +135,9 @@ TEST(Determinism, FinalStateHashesToTheRecordedValue) {
   // Re-recorded when state_hash grew to cover the whole WorldState and the backend's state (the run itself did not
   // change: the old subset of fields still hashes to the old value 0xac0de551324294c0), and again when it grew to
   // cover the space-time index in its stored order, and again when it grew to cover Hub::silent_since and the
-  // inactive_every cycle state (the run itself did not change).
-  constexpr std::uint64_t kRecorded = 0x494210737fa995c1ull;
+  // inactive_every cycle state (the run itself did not change), and again when it grew to cover the stall-priority
+  // fields of VehicleRuntime (priority_planned, yield_after).
+  constexpr std::uint64_t kRecorded = 0xa0acd2f2a3f556dfull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: %s\n", hex(h).c_str());
   EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
@@ -164,8 +165,8 @@ constexpr double kKivaSeconds = 10.0;
 
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0xe7c1de30fd7f1b22ull},
-    {"aha", "box2d", 0xfb87e13012a8e7c4ull},
+    {"aha", "ideal", 0x07b77ab1dd1144f6ull},
+    {"aha", "box2d", 0x4bf10891a78dbee8ull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

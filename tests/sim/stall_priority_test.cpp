@@ -1,0 +1,190 @@
+// Stall priority: the order of the priority vehicles, the push of a vehicle off a priority vehicle's path into a
+// refuge, and a kiva gridlock that stays open without the mechanism and clears with it.
+#include "src/sim/stall_priority.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "planning/planner_factory.hpp"
+#include "src/core/scenario.hpp"
+#include "tests/sim/sim_test_util.hpp"
+
+namespace hw {
+namespace {
+
+// A bounded 7 x 3 floor: the corridor is row 1; the only side cell is the pocket [4, 2].
+constexpr const char* kCorridor = R"(
+grid: {size: 7, wrap: false, obstacles: [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0], [5, 0], [6, 0],
+                                         [0, 2], [1, 2], [2, 2], [3, 2], [5, 2], [6, 2]]}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [0, 1], heading: H, targets: [[6, 1]]}
+    - {start: [2, 1], heading: H, targets: [[0, 1]]}
+    - {start: [3, 1], heading: H, targets: [[1, 1]]}
+planner: {name: aha}
+duration: 10
+)";
+
+struct Fixture {
+  Scenario sc;
+  Grid grid;
+  PlannerOptions opt;
+  SimModel m;
+  WorldState w;
+  explicit Fixture(const char* yaml)
+      : sc(parse_scenario(yaml, "<test>", planner_catalog(), {})),
+        grid(sc.make_grid()),
+        m{sc, grid, opt},
+        w(grid, sc.vehicle_count) {
+    std::vector<int> cells;
+    for (int v = 0; v < sc.vehicle_count; ++v) {
+      const Cell c = sc.vehicles[v].start;
+      w.states[v] = {cell_centre(c.i), cell_centre(c.j), 0.0, 0.0, 0.0};
+      w.vehicles[v].has_target = true;
+      w.vehicles[v].target = sc.vehicles[v].targets[0];
+      const int k = grid.index(c);
+      w.hub.request(v, std::span<const int>(&k, 1));
+      cells.push_back(k);
+    }
+    w.hub.set_occupants(cells);
+  }
+  // Vehicle v publishes `moves` decisions from its start (heading H), at time 0.
+  void publish(int v, std::vector<Decision> moves) {
+    const Cell c = sc.vehicles[v].start;
+    w.hub.publish(v, make_trajectory(grid, {c, Orient::H}, 0.0, moves, {}, sc.limits));
+  }
+  std::vector<Cell> cells_of(const Trajectory& tr) const {
+    std::vector<Cell> out;
+    for (const TrajStep& s : tr.steps)
+      if (out.empty() || !(out.back() == s.s.cell)) out.push_back(s.s.cell);
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST(StallPriority, OldestFirstThenByIndexAtMostTheCapAndYieldToIsThePrefix) {
+  Fixture f(kCorridor);
+  f.w.time = 100.0;
+  // Vehicle 0 without progress for 20 s, 1 for 40 s, 2 for 5 s: with after = 10, the order is 1, 0.
+  f.w.vehicles[0].last_progress = 80.0;
+  f.w.vehicles[1].last_progress = 60.0;
+  f.w.vehicles[2].last_progress = 95.0;
+  f.w.vehicles[2].priority_planned = true;  // lost priority (never had it): cleared
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{1, 0}));
+  EXPECT_EQ(p.rank(1), 0);
+  EXPECT_EQ(p.rank(0), 1);
+  EXPECT_EQ(p.rank(2), -1);
+  EXPECT_TRUE(p.yield_to(1).empty());
+  EXPECT_EQ(std::vector<int>(p.yield_to(0).begin(), p.yield_to(0).end()), (std::vector<int>{1}));
+  EXPECT_EQ(std::vector<int>(p.yield_to(2).begin(), p.yield_to(2).end()), (std::vector<int>{1, 0}));
+  EXPECT_FALSE(f.w.vehicles[2].priority_planned);
+  // Equal ages: by index. Off (after = 0): nobody.
+  f.w.vehicles[0].last_progress = 60.0;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
+  p.update(f.m, f.w, 0.0);
+  EXPECT_TRUE(p.order().empty());
+}
+
+TEST(StallPriority, NoMoreThanTheCapHoldPriority) {
+  std::string yaml = "grid: {size: 12}\ndynamics: ideal\nvehicles:\n  list:\n";
+  for (int v = 0; v < kMaxPriority + 3; ++v)
+    yaml += "    - {start: [" + std::to_string(v) + ", 0], heading: H, targets: [[" + std::to_string(v) + ", 5]]}\n";
+  yaml += "planner: {name: aha}\nduration: 10\n";
+  Fixture f(yaml.c_str());
+  f.w.time = 100.0;
+  for (int v = 0; v < kMaxPriority + 3; ++v) f.w.vehicles[v].last_progress = 50.0 + v;  // 0 is the oldest
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  ASSERT_EQ(static_cast<int>(p.order().size()), kMaxPriority);
+  for (int k = 0; k < kMaxPriority; ++k) EXPECT_EQ(p.order()[k], k);
+}
+
+TEST(StallPriority, APushRunsAheadAlongThePathAndStepsAsideIntoTheFreeCell) {
+  Fixture f(kCorridor);
+  f.w.time = 0.0;
+  f.w.vehicles[0].last_progress = -20.0;  // vehicle 0 has priority
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  ASSERT_EQ(p.rank(0), 0);
+  // Vehicle 0 drives east along the corridor, through vehicles 1 ([2,1]) and 2 ([3,1]).
+  f.publish(0, {Decision::E, Decision::E, Decision::E, Decision::E, Decision::E, Decision::E});
+  f.publish(1, {Decision::W, Decision::W});
+  f.publish(2, {Decision::W, Decision::W});
+  p.record_paths(f.m, f.w);
+  ASSERT_EQ(p.path(0).size(), 7u);
+  std::vector<Yielder> ys;
+  p.find_yielders(f.m, f.w, ys);
+  ASSERT_EQ(ys.size(), 2u);
+  EXPECT_EQ(ys[0].vehicle, 1);
+  EXPECT_EQ(ys[0].to, 0);
+  EXPECT_EQ(ys[1].vehicle, 2);
+  // Vehicle 2 ([3,1]) runs on to [4,1] and turns into the pocket [4,2]: never back toward vehicle 0.
+  Trajectory tr;
+  ASSERT_TRUE(p.plan_refuge(f.m, f.w, 2, 0, tr));
+  EXPECT_EQ(f.cells_of(tr), (std::vector<Cell>{{3, 1}, {4, 1}, {4, 2}}));
+  EXPECT_EQ(tr.steps.back().d, Decision::Wait);
+  // Vehicle 1 ([2,1]) must pass through vehicle 2's cell (pushed on ahead of it) to reach the same pocket.
+  ASSERT_TRUE(p.plan_refuge(f.m, f.w, 1, 0, tr));
+  EXPECT_EQ(f.cells_of(tr), (std::vector<Cell>{{2, 1}, {3, 1}, {4, 1}, {4, 2}}));
+  // The priority vehicle itself, or a vehicle off its path, is not pushed.
+  EXPECT_FALSE(p.plan_refuge(f.m, f.w, 0, 0, tr));
+}
+
+TEST(StallPriority, NoPushWhenTheOnlyWayOutIsBackTowardThePriorityVehicle) {
+  // Vehicle 0 drives west from [6,1] toward [0,1]; vehicle 1 at [2,1] could only reach the pocket [4,2] by
+  // driving toward vehicle 0, and ahead of it ([1,1], [0,1]) there is no side cell.
+  Fixture f(R"(
+grid: {size: 7, wrap: false, obstacles: [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0], [5, 0], [6, 0],
+                                         [0, 2], [1, 2], [2, 2], [3, 2], [5, 2], [6, 2]]}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [6, 1], heading: H, targets: [[0, 1]]}
+    - {start: [2, 1], heading: H, targets: [[6, 1]]}
+planner: {name: aha}
+duration: 10
+)");
+  f.w.vehicles[0].last_progress = -20.0;
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  f.publish(0, {Decision::W, Decision::W, Decision::W, Decision::W, Decision::W, Decision::W});
+  p.record_paths(f.m, f.w);
+  Trajectory tr;
+  EXPECT_FALSE(p.plan_refuge(f.m, f.w, 1, 0, tr));
+}
+
+}  // namespace hw
+
+namespace hw {
+
+// A known gridlock: kiva_33x46 in unit time, 50 vehicles, 150 s. Without stall priority stalls are still open at
+// the end (WHCA* seed 4: 3, AHA seed 3: 4 when this test was written); with it none is, and nothing is unsafe.
+TEST(StallPriorityKiva, GridlocksOpenWithoutItAreClearedWithIt) {
+  for (const auto& [planner, seed] : {std::pair<std::string, long long>{"whca", 4}, {"aha", 3}}) {
+    SCOPED_TRACE(planner);
+    RunOptions o;
+    o.planner = planner;
+    o.vehicles = 50;
+    o.duration = 150;
+    o.seed = seed;
+    o.sets = {"planner." + planner + ".priority_after=0"};
+    auto off = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));
+    off->run_until(150.0);
+    EXPECT_GT(off->summary().stalls_open, 0);
+    o.sets.clear();
+    auto on = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));
+    on->run_until(150.0);
+    const RunSummary s = on->summary();
+    EXPECT_EQ(s.stalls_open, 0);
+    EXPECT_GT(s.stall_events, 0);  // it had stalls to clear
+    EXPECT_EQ(s.safety.total(), 0);
+  }
+}
+
+}  // namespace hw

@@ -9,7 +9,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long
+.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long bench
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -82,6 +82,14 @@ soak: build
 MUTANTS ?= full
 mutants: deps
 	tests/mutants/run_mutants.sh $(if $(filter quick,$(MUTANTS)),--quick,$(if $(filter full,$(MUTANTS)),,$(error MUTANTS must be quick or full))) --jobs $(JOBS)
+
+# Google Benchmark microbenchmarks, not part of ctest (docs/performance.md): one safety-monitor step, one plan() per
+# planner, one Box2D backend step and Box2D alone, at 625 and 10,000 (plan(): 6,400) vehicles. JSON in out/bench/.
+bench: configure
+	@cmake --build $(BUILD) --target micro_bench -j $(JOBS)
+	@mkdir -p out/bench
+	for b in monitor_bench plan_bench box2d_bench; do \
+	  ./$(BUILD)/tests/$$b --benchmark_out=out/bench/$$b.json --benchmark_out_format=json || exit 1; done
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz build-mutants out

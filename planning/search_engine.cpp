@@ -1,11 +1,7 @@
 #include "planning/search_engine.hpp"
 
-#include <sys/mman.h>
-
 #include <cstdlib>
 #include <limits>
-#include <memory>
-#include <new>
 
 #include "planning/distance_table.hpp"
 
@@ -17,33 +13,6 @@ double grid_heuristic(const Grid& grid, const Limits& lim, DiscreteState s, Cell
   const int dy = std::abs(grid.idelta(s.cell.j, goal.j));
   const bool turn = (dx != 0 && dy != 0) || (dx != 0 && s.r == Orient::V) || (dy != 0 && s.r == Orient::H);
   return (dx + dy) / lim.v_max + (turn ? turn_time(lim) : 0.0);
-}
-
-void SearchEngine::prepare(std::size_t states) {
-  if (st_size_ < states) {
-    // A table of more than a huge page goes on huge pages: a search touches states scattered over all of it.
-    constexpr std::size_t kHugePage = std::size_t{2} << 20;
-    const std::size_t want = states * sizeof(State);
-    const std::size_t align = want >= kHugePage ? kHugePage : 64;
-    const std::size_t bytes = (want + align - 1) / align * align;
-    st_.reset();
-    st_size_ = 0;
-    void* p = std::aligned_alloc(align, bytes);
-    if (!p) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-    if (align == kHugePage) madvise(p, bytes, MADV_HUGEPAGE);  // a hint only: ignored where unsupported
-#endif
-    State* table = static_cast<State*>(p);
-    std::uninitialized_fill_n(table, states, State{0.0, 0.0f, -1, 0, 0});
-    st_.reset(table);
-    st_size_ = states;
-    gen_ = 0;
-  }
-  ++gen_;
-  if (gen_ >= 0x7fffffffu) {  // stamps 2*gen and 2*gen+1 must not wrap
-    for (std::size_t k = 0; k < st_size_; ++k) st_[k].stamp = 0;
-    gen_ = 1;
-  }
 }
 
 void SearchEngine::prepare_grid(const Grid& grid) {

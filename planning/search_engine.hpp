@@ -1,15 +1,16 @@
 #pragma once
 /// \file One A* engine for both the plain search over sigma = (cell, R) and the time-augmented search over
-/// (sigma, motion, time bucket). Buffers are reused between searches and states are indexed densely, so the
-/// hot loop allocates nothing per node (the heap only grows past its largest earlier size).
+/// (sigma, motion, time bucket). States have dense ids and live in a small hash table reused between searches
+/// (planning/state_table.hpp), so the hot loop allocates nothing per node (the heap and the table only grow past
+/// their largest earlier size).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <memory>
 #include <limits>
 #include <vector>
 
+#include "planning/state_table.hpp"
 #include "src/core/discrete.hpp"
 #include "src/core/grid.hpp"
 #include "src/core/limits.hpp"
@@ -73,27 +74,13 @@ class SearchEngine {
     double g;
     int id;
   };
-  // Everything the search keeps per state, in one record (one cache line touched per state, not five).
-  struct State {
-    double g;             // cost so far, s
-    float t;              // time reached, relative to the start of the search, s
-    int parent;           // dense id of the predecessor (-1 at the start)
-    std::uint32_t stamp;  // 2*gen: seen this search, 2*gen+1: closed
-    std::uint8_t dec;     // decision that reached the state
-  };
-  void prepare(std::size_t states);
   void prepare_grid(const Grid& grid);
   void prepare_goal(const Grid& grid, Cell goal);
   double heuristic(int cell, int r, int m) const;
 
-  struct FreeStates {
-    void operator()(State* p) const { std::free(p); }
-  };
-  std::unique_ptr<State[], FreeStates> st_;  // state table, on huge pages where the system allows (fewer TLB misses)
-  std::size_t st_size_ = 0;
+  StateTable table_;  // the states reached by the current search
   std::vector<Node> heap_;
   std::vector<int> path_;
-  std::uint32_t gen_ = 0;
   // Per-grid tables (rebuilt when a grid with another id() is searched).
   std::uint64_t grid_id_ = 0;
   bool grid_ready_ = false;
@@ -149,12 +136,10 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   acc_ = timed_ ? accel_overhead(lim) : 0.0;
   const int buckets = timed_ ? std::max(1, static_cast<int>(std::ceil(spec.horizon / spec.wait_step))) + 1 : 1;
   const int motions = timed_ ? 3 : 1;
-  prepare(static_cast<std::size_t>(cells) * 2 * motions * buckets);
+  table_.clear();
   prepare_grid(grid);
   prepare_goal(grid, spec.goal);
-  State* const st = st_.get();
   const int* const nbr = nbr_.data();
-  const std::uint32_t seen = 2 * gen_, closed = 2 * gen_ + 1;
   const double inv_bucket = timed_ ? 1.0 / spec.wait_step : 0.0;
   // Dense id = ((bucket * motions + m) * cells + cell) * 2 + r.
   auto make_id = [&](int cell, int r, int m, int b) { return ((b * motions + m) * cells + cell) * 2 + r; };
@@ -168,16 +153,18 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   const int start_cell = grid.index(spec.start.cell);
   const int goal_cell = grid.index(spec.goal);
   const int s0 = make_id(start_cell, static_cast<int>(spec.start.r), 0, 0);
-  st[s0] = {0.0, 0.0f, -1, seen, static_cast<std::uint8_t>(Decision::Wait)};
+  bool fresh = false;
+  table_.find_or_add(s0, fresh) = {0.0, 0.0f, -1, static_cast<std::uint8_t>(Decision::Wait), false};
   heap_.push_back({heuristic(start_cell, static_cast<int>(spec.start.r), 0), 0.0, s0});
   int found = -1;
   long expanded = 0;
 
   auto relax = [&](int nid, double g, double t, int parent, Decision d, int cell, int r, int m) {
-    State& n = st[nid];
-    if (n.stamp == closed) return;
-    if (n.stamp == seen && g >= n.g) return;
-    n = {g, static_cast<float>(t), parent, seen, static_cast<std::uint8_t>(d)};
+    bool is_new = false;
+    SearchState& n = table_.find_or_add(nid, is_new);
+    if (n.closed) return;
+    if (!is_new && g >= n.g) return;
+    n = {g, static_cast<float>(t), parent, static_cast<std::uint8_t>(d), false};
     heap_.push_back({g + heuristic(cell, r, m), g, nid});
     std::push_heap(heap_.begin(), heap_.end(), cmp);
   };
@@ -186,9 +173,9 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     const Node cur = heap_.back();
     heap_.pop_back();
-    State& cs = st[cur.id];
-    if (cs.stamp == closed || cur.g > cs.g) continue;
-    cs.stamp = closed;
+    SearchState& cs = *table_.find(cur.id);  // valid until the first relax below (which may grow the table)
+    if (cs.closed || cur.g > cs.g) continue;
+    cs.closed = true;
     // Decode the dense id; the motion follows from the decision that reached the state (moves E/N: 1, W/S: 2).
     const int r = cur.id & 1;
     const int cell = (cur.id >> 1) % cells;
@@ -242,12 +229,12 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   out.expanded = expanded;
   if (found < 0) return;
   out.found = true;
-  out.cost = st[found].g;
+  out.cost = table_.find(found)->g;
   path_.clear();
-  for (int id = found; st[id].parent >= 0; id = st[id].parent) path_.push_back(id);
+  for (int id = found; table_.find(id)->parent >= 0; id = table_.find(id)->parent) path_.push_back(id);
   std::reverse(path_.begin(), path_.end());
   for (int id : path_) {
-    const Decision d = static_cast<Decision>(st[id].dec);
+    const Decision d = static_cast<Decision>(table_.find(id)->dec);
     if (d == Decision::Wait) {
       // Merge consecutive waits into one.
       if (!out.decisions.empty() && out.decisions.back() == Decision::Wait) {

@@ -26,6 +26,13 @@ if(benchmark_FOUND)
   add_executable(box2d_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/box2d_bench.cpp)
   target_compile_options(box2d_bench PRIVATE ${HIGHWAYS_WARNINGS})
   target_link_libraries(box2d_bench PRIVATE highways_app benchmark::benchmark)
+  # One safety-monitor step on a running fleet at 625 and 10,000 vehicles: tests/monitor_bench
+  add_executable(monitor_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/monitor_bench.cpp)
+  target_compile_options(monitor_bench PRIVATE ${HIGHWAYS_WARNINGS})
+  target_compile_definitions(monitor_bench PRIVATE HIGHWAYS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(monitor_bench PRIVATE highways_app benchmark::benchmark)
+  # `cmake --build build --target micro_bench` builds the three; `make bench` builds and runs them.
+  add_custom_target(micro_bench DEPENDS plan_bench box2d_bench monitor_bench)
 endif()
 
 # Documentation: every relative link (and #anchor) in README.md and docs/*.md resolves. The fixture holds one

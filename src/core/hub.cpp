@@ -10,7 +10,7 @@ Hub::Hub(const Grid& grid, int vehicles)
       owner_(grid.cells(), -1),
       reserved_(vehicles),
       trajectories_(vehicles),
-      index_(grid.cells(), vehicles),
+      index_(grid, vehicles),
       occupant_(grid.cells(), -1),
       occupant_cells_(vehicles, -1),
       congestion_(grid.cells(), 0.0),

@@ -42,6 +42,10 @@ void start_segment(const SimModel& m, WorldState& w, int v) {
       r.leg.clear();
       for (std::size_t k = r.k; k <= r.leg_end; ++k) r.leg.push_back(m.grid.index(st[k].s.cell));
       r.aim = 0;
+      r.aim_cell = st[r.k].s.cell;
+      r.w_cell = st[r.leg_end].s.cell;
+      r.leg_d = cur.d;
+      r.leg_r = cur.s.r;
       r.mode = Mode::Moving;
       r.still_since = w.time;
       return;
@@ -54,8 +58,8 @@ void start_segment(const SimModel& m, WorldState& w, int v) {
 double along_to_w(const SimModel& m, const WorldState& w, int v) {
   const VehicleRuntime& r = w.vehicles[v];
   const VehicleState& s = w.states[v];
-  const Cell wc = m.grid.cell(r.leg.back());
-  const Dir d = move_dir(r.traj.steps[r.k].d);
+  const Cell wc = r.w_cell;  // == m.grid.cell(r.leg.back())
+  const Dir d = move_dir(r.leg_d);
   const int sign = (d == Dir::E || d == Dir::N) ? 1 : -1;
   return is_horizontal(d) ? m.grid.ahead(s.x, cell_centre(wc.i), sign) : m.grid.ahead(s.y, cell_centre(wc.j), sign);
 }
@@ -150,7 +154,6 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
     const VehicleRuntime& r = w.vehicles[v];
     const VehicleState& s = w.states[v];
     MotionGoal& g = goals[v];
-    const Cell here = m.grid.cell_at(s.x, s.y);
     const RogueKind rogue = rogue_kind(w, v);
     if (rogue == RogueKind::StuckThrottle) {  // the drive ignores the controller from now on
       const RogueState& rs = w.rogue[v];
@@ -159,20 +162,24 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
     }
     switch (r.mode) {
       case Mode::Moving: {
-        const Cell a = m.grid.cell(r.leg[r.aim]);
-        const Dir d = move_dir(r.traj.steps[r.k].d);
-        const Orient ax = r.traj.steps[r.k].s.r;
+        const Cell a = r.aim_cell;  // == m.grid.cell(r.leg[r.aim]), without touching the heap
+        const Dir d = move_dir(r.leg_d);
+        const Orient ax = r.leg_r;
         g = {MotionGoal::Kind::Translate, ax, (d == Dir::E || d == Dir::N) ? 1 : -1, cell_centre(a.i),
              cell_centre(a.j), orient_angle(ax)};
         break;
       }
-      case Mode::Rotating:
+      case Mode::Rotating: {
+        const Cell here = m.grid.cell_at(s.x, s.y);
         g = {MotionGoal::Kind::Rotate, orient_of(s.theta), 1, cell_centre(here.i), cell_centre(here.j), r.rotate_to};
         break;
-      default:
+      }
+      default: {
+        const Cell here = m.grid.cell_at(s.x, s.y);
         g = {MotionGoal::Kind::Hold, orient_of(s.theta), 1, cell_centre(here.i), cell_centre(here.j),
              orient_angle(orient_of(s.theta))};
         break;
+      }
     }
     if (rogue == RogueKind::NoBrakes) g.brake_fraction = w.rogue[v].brake_fraction;
   }
@@ -196,6 +203,7 @@ void advance_executors(const SimModel& m, WorldState& w, std::span<const Vehicle
         case Mode::Moving:
           // A vehicle that ignores reservations aims at its break point w whatever it holds.
           if (rogue_kind(w, v) == RogueKind::IgnoresReservations) r.aim = static_cast<int>(r.leg.size()) - 1;
+          if (r.aim + 1 == static_cast<int>(r.leg.size())) r.aim_cell = r.w_cell;  // the copy of leg[aim]
           if (moved > tol || std::abs(s.v) > rest) r.still_since = w.time;
           done = r.aim + 1 == static_cast<int>(r.leg.size()) && std::abs(along_to_w(m, w, v)) <= tol &&
                  std::abs(s.v) <= rest;

@@ -43,6 +43,7 @@ void Reservations::reserve(const SimModel& m, WorldState& w, int v) {
       int aim = here;
       while (aim < n && w.hub.holds(v, r.leg[aim + 1])) ++aim;
       r.aim = std::max(aim, r.aim);
+      r.aim_cell = m.grid.cell(r.leg[r.aim]);
     }
     for (int k = here; k <= r.aim; ++k) keep_.push_back(r.leg[k]);
   }

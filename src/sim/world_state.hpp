@@ -31,6 +31,12 @@ struct VehicleRuntime {
   Mode mode = Mode::Idle;       ///< current activity
   std::vector<int> leg;         ///< Moving: cells (dense) of steps k..leg_end, in order
   int aim = 0;                  ///< Moving: index into `leg` of the cell it brakes into (its reserved reach)
+  // Copies of what the per-physics-step code reads of the leg, kept beside the fields above: leg and traj live on
+  // the heap, one random cache miss each per vehicle and step on a large fleet. Set with the leg and with aim.
+  Cell aim_cell;                ///< Moving: cell of leg[aim]
+  Cell w_cell;                  ///< Moving: cell of leg.back(), the break point w
+  Decision leg_d = Decision::Wait;  ///< Moving: decision of traj.steps[k] (the leg's direction)
+  Orient leg_r = Orient::H;     ///< Moving: orientation of traj.steps[k]
   double wait_until = 0.0;      ///< Waiting: end of the wait, s
   double rotate_to = 0.0;       ///< Rotating: target heading, rad
   Cell target;                  ///< final destination f of the current mission

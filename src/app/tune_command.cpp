@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -31,6 +32,8 @@ struct TuneArgs {
   int seeds = 3;
   int passes = 2;
   int refinements = 3;
+  int starts = 1;
+  std::uint64_t start_seed = 1;
   int jobs = 0;
   RunOptions opt;
   std::vector<std::string> includes;
@@ -141,7 +144,13 @@ int do_tune(const TuneArgs& a) {
     }
     return scores;
   };
-  const TuneOutcome res = coordinate_search(params, batch, a.passes, a.refinements);
+  const MultiStartOutcome multi = multi_start_search(params, batch, a.starts, a.start_seed, a.passes, a.refinements);
+  const TuneOutcome& res = multi.best;
+  auto point_text = [](const TunePoint& p) {
+    std::string t;
+    for (const auto& [k, v] : p) t += (t.empty() ? "" : ", ") + k + " " + num(v);
+    return t;
+  };
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::string cmdline = "highways tune";
@@ -152,6 +161,12 @@ int do_tune(const TuneArgs& a) {
     << " s, dynamics " << base.dynamics << "; score = mean avg_speed over seeds 1.." << a.seeds << "\n";
   y << "# defaults " << num(res.start_score) << " cells/s -> tuned " << num(res.best_score) << " cells/s ("
     << res.trace.size() << " points, " << res.trace.size() * a.seeds << " runs, " << num(wall) << " s wall)\n";
+  if (multi.starts.size() > 1) {
+    y << "# " << multi.starts.size() << " starts (--start-seed " << a.start_seed << "):\n";
+    for (const TuneStart& st : multi.starts)
+      y << "#   from " << point_text(st.start) << " (" << num(st.start_score) << ") -> " << point_text(st.best) << " ("
+        << num(st.best_score) << ", " << st.passes << " passes)\n";
+  }
   y << fragment_yaml(a.planner, res.best);
   std::ostringstream m;
   m << "### Tuned parameters: " << a.planner << "\n\n";
@@ -167,8 +182,17 @@ int do_tune(const TuneArgs& a) {
   }
   m << "| avg_speed (cells/s) | mean over seeds | " << num(res.start_score) << " | **" << num(res.best_score)
     << "** |\n\n";
-  m << res.trace.size() << " points evaluated (" << res.trace.size() * a.seeds << " runs) in " << res.passes
-    << " pass(es), " << num(wall) << " s wall.\n";
+  if (multi.starts.size() > 1) {
+    m << "Starts (the defaults, then " << multi.starts.size() - 1 << " random, `--start-seed " << a.start_seed
+      << "`); each search stops when a pass changes nothing or after " << a.passes << " passes:\n\n";
+    m << "| start | its avg_speed | search ended at | its avg_speed | passes |\n|---|---|---|---|---|\n";
+    for (const TuneStart& st : multi.starts)
+      m << "| " << point_text(st.start) << " | " << num(st.start_score) << " | " << point_text(st.best) << " | "
+        << num(st.best_score) << " | " << st.passes << " |\n";
+    m << "\n";
+  }
+  m << res.trace.size() << " points evaluated (" << res.trace.size() * a.seeds << " runs) over "
+    << multi.starts.size() << " start(s), " << num(wall) << " s wall.\n";
   write_file_atomic(a.out, y.str());
   write_file_atomic(md, m.str());
   std::printf("%s: avg_speed %.4f (defaults) -> %.4f cells/s (tuned) after %zu points; wrote %s and %s\n",
@@ -190,6 +214,10 @@ void add_tune_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seeds", args->seeds, "Seeds 1..K per point (default 3)")->check(CLI::Range(1, 1000));
   cmd->add_option("--passes", args->passes, "Passes over the parameters (default 2)")->check(CLI::Range(1, 100));
   cmd->add_option("--refinements", args->refinements, "Step halvings per line search (default 3)")->check(CLI::Range(0, 20));
+  cmd->add_option("--starts", args->starts,
+                  "Starting points: the defaults, then K-1 random ones (log-uniform in [x/4, 4x]; default 1)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--start-seed", args->start_seed, "Seed of the random starting points (default 1)");
   cmd->add_option("--jobs,-j", args->jobs, "Parallel runs (default: number of cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--dynamics", args->opt.dynamics, "Dynamics backend");
   cmd->add_option("--vehicles", args->opt.vehicles, "Number of vehicles");

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/core/rng.hpp"
+
 namespace hw {
 namespace {
 
@@ -23,8 +25,15 @@ double initial_step(double x, double lo, double hi) {
 
 TuneOutcome coordinate_search(const std::vector<TuneParam>& params, const TuneBatch& eval, int passes,
                               int refinements) {
+  TunePoint start;
+  for (const auto& p : params) start[p.key] = p.start;
+  TuneCache cache;
+  return coordinate_search_from(params, start, eval, cache, passes, refinements);
+}
+
+TuneOutcome coordinate_search_from(const std::vector<TuneParam>& params, const TunePoint& start, const TuneBatch& eval,
+                                   TuneCache& cache, int passes, int refinements) {
   TuneOutcome out;
-  std::map<TunePoint, double> cache;
   auto score_all = [&](const std::vector<TunePoint>& pts, const std::string& key) {
     std::vector<TunePoint> todo;
     for (const auto& p : pts)
@@ -40,7 +49,7 @@ TuneOutcome coordinate_search(const std::vector<TuneParam>& params, const TuneBa
     for (const auto& p : pts) r.push_back(cache.at(p));
     return r;
   };
-  for (const auto& p : params) out.start[p.key] = tidy(std::clamp(p.start, p.lo, p.hi));
+  for (const auto& p : params) out.start[p.key] = tidy(std::clamp(start.at(p.key), p.lo, p.hi));
   out.start_score = score_all({out.start}, "")[0];
   out.best = out.start;
   out.best_score = out.start_score;
@@ -84,6 +93,50 @@ TuneOutcome coordinate_search(const std::vector<TuneParam>& params, const TuneBa
     }
     if (!changed) break;
   }
+  return out;
+}
+
+std::vector<TunePoint> tune_starts(const std::vector<TuneParam>& params, int starts, std::uint64_t seed) {
+  std::vector<TunePoint> out;
+  Rng rng(seed);
+  for (int k = 0; k < std::max(starts, 1); ++k) {
+    TunePoint p;
+    for (const auto& prm : params) {
+      double v = prm.start;
+      if (k > 0) {
+        const double u = rng.uniform();
+        v = prm.start > 0 ? prm.start * std::pow(4.0, 2.0 * u - 1.0) : prm.lo + 2.0 * u;
+      }
+      p[prm.key] = tidy(std::clamp(v, prm.lo, prm.hi));
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+MultiStartOutcome multi_start_search(const std::vector<TuneParam>& params, const TuneBatch& eval, int starts,
+                                     std::uint64_t seed, int passes, int refinements) {
+  MultiStartOutcome out;
+  TuneCache cache;
+  bool first = true;
+  for (const TunePoint& st : tune_starts(params, starts, seed)) {
+    TuneOutcome r = coordinate_search_from(params, st, eval, cache, passes, refinements);
+    out.starts.push_back({r.start, r.start_score, r.best, r.best_score, r.passes});
+    if (first || r.best_score > out.best.best_score) {
+      const TunePoint defaults = first ? r.start : out.best.start;
+      const double defaults_score = first ? r.start_score : out.best.start_score;
+      std::vector<TuneStep> trace = std::move(out.best.trace);
+      trace.insert(trace.end(), r.trace.begin(), r.trace.end());
+      out.best = std::move(r);
+      out.best.start = defaults;  // the comparison a reader wants: defaults against the best found
+      out.best.start_score = defaults_score;
+      out.best.trace = std::move(trace);
+    } else {
+      out.best.trace.insert(out.best.trace.end(), r.trace.begin(), r.trace.end());
+    }
+    first = false;
+  }
+  out.points = cache.size();
   return out;
 }
 

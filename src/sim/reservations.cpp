@@ -13,6 +13,18 @@ namespace {
 
 constexpr double kCellEps = 1e-9;  // a look-ahead this close to a whole number of cells counts as that number
 
+/// Cell k of the leg of r (== r.leg[k], dense): a leg is straight, so it is the break point w stepped back n - k
+/// cells. Keeps the once-per-round walk below off the leg's heap storage (a cache miss per vehicle on large fleets).
+Cell leg_cell(const Grid& g, const VehicleRuntime& r, int n, int k) {
+  const int back = n - k;
+  switch (move_dir(r.leg_d)) {
+    case Dir::E: return g.offset(r.w_cell, -back, 0);
+    case Dir::W: return g.offset(r.w_cell, back, 0);
+    case Dir::N: return g.offset(r.w_cell, 0, -back);
+    default: return g.offset(r.w_cell, 0, back);
+  }
+}
+
 }  // namespace
 
 double reservation_lookahead(const Limits& lim, double hub_period) {
@@ -32,7 +44,7 @@ void Reservations::reserve(const SimModel& m, WorldState& w, int v) {
     const double gd = std::min(reservation_lookahead(m.sc.limits, m.sc.hub_period), std::max(to_w, 0.0));  // |q - g|
     const int g_cell = std::clamp(static_cast<int>(std::floor(progress + gd + 0.5)), 0, n);
     bool reply_lost = false;
-    if (!w.hub.holds(v, r.leg[g_cell])) {
+    if (!w.hub.holds(v, m.grid.index(leg_cell(m.grid, r, n, g_cell)))) {
       const int want = std::min(n, here + static_cast<int>(std::ceil(gd - kCellEps)));
       if (want > here) {
         send_request(m, w, v, std::span<const int>(r.leg.data() + here + 1, want - here));
@@ -41,11 +53,11 @@ void Reservations::reserve(const SimModel& m, WorldState& w, int v) {
     }
     if (!reply_lost) {
       int aim = here;
-      while (aim < n && w.hub.holds(v, r.leg[aim + 1])) ++aim;
+      while (aim < n && w.hub.holds(v, m.grid.index(leg_cell(m.grid, r, n, aim + 1)))) ++aim;
       r.aim = std::max(aim, r.aim);
-      r.aim_cell = m.grid.cell(r.leg[r.aim]);
+      r.aim_cell = leg_cell(m.grid, r, n, r.aim);
     }
-    for (int k = here; k <= r.aim; ++k) keep_.push_back(r.leg[k]);
+    for (int k = here; k <= r.aim; ++k) keep_.push_back(m.grid.index(leg_cell(m.grid, r, n, k)));
   }
   if (release_lost(m, w)) return;  // the hub keeps the cells until the next round
   w.hub.release_except(v, keep_);

@@ -143,7 +143,12 @@ void ideal_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, 
 }
 
 void IdealDynamics::step(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states) {
-  for (std::size_t i = 0; i < states.size(); ++i) ideal_advance(def_.grid, def_.limits, goals[i], dt, states[i]);
+  step_vehicles(goals, dt, states, 0, states.size());
+}
+
+void IdealDynamics::step_vehicles(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states,
+                                  std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) ideal_advance(def_.grid, def_.limits, goals[i], dt, states[i]);
 }
 
 }  // namespace hw

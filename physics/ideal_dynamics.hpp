@@ -17,6 +17,11 @@ class IdealDynamics final : public Dynamics {
   void reset(std::span<const VehicleState> initial) override;
   /// Advances every vehicle exactly by dt.
   void step(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states) override;
+  /// True: each vehicle's exact profile depends on its own goal and state only.
+  bool steps_vehicles_independently() const override { return true; }
+  /// Advances vehicles [begin, end) only.
+  void step_vehicles(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states, std::size_t begin,
+                     std::size_t end) override;
 
  private:
   DynamicsDef def_;

@@ -10,5 +10,7 @@ double peak_rss_mib();
 bool reset_peak_rss();
 /// CPU time used by the calling thread, s.
 double thread_cpu_s();
+/// CPU time used by every thread of the process, s.
+double process_cpu_s();
 
 }  // namespace hw

@@ -25,6 +25,7 @@ struct RunArgs {
   bool quiet = false;
   std::string snapshot;  // --snapshot FILE.png
   double at = -1;        // --at S (-1: the end of the run)
+  int threads = 1;       // --threads N
 };
 
 int do_run(const RunArgs& a) {
@@ -34,12 +35,15 @@ int do_run(const RunArgs& a) {
   if (!a.snapshot.empty()) check_snapshot(a.snapshot, a.at, sc.duration);
   auto sim = make_simulator(sc);
   sim->set_strict(a.strict);
+  sim->set_threads(a.threads);
+  // CPU time of every thread of the process when there are workers (else of this thread, as before).
+  const auto cpu_now = [&a] { return a.threads > 1 ? process_cpu_s() : thread_cpu_s(); };
   Progress progress("run " + sc.planner.name, sc.duration, "s simulated", !a.quiet);
   const auto t0 = std::chrono::steady_clock::now();
-  const double cpu0 = thread_cpu_s();
+  const double cpu0 = cpu_now();
   const auto tick = [&](const Simulator& s) { progress.update(s.world().time); };
   // The fleet's totals at the end of `warmup` (averages cover [warmup, end]) and at half time (throughput_window).
-  MarkedRun marked(*sim, sc.warmup, sc.duration, [&] { return thread_cpu_s() - cpu0; });
+  MarkedRun marked(*sim, sc.warmup, sc.duration, [&] { return cpu_now() - cpu0; });
   const auto run_to = [&](double t) { marked.run_to(t, tick); };
   try {
     if (!a.snapshot.empty()) {
@@ -56,7 +60,7 @@ int do_run(const RunArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = run_json(*sim, wall);
   add_lifelong_view(j, *sim, marked.half());
-  const double cpu = thread_cpu_s() - cpu0;
+  const double cpu = cpu_now() - cpu0;
   if (sc.warmup > 0) {
     j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
     apply_window(j, *sim, marked.warm(), cpu);
@@ -101,6 +105,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_option("--snapshot", args->snapshot, "Write the platform view at --at to FILE.png (1024x1024)");
   cmd->add_option("--at", args->at, "Snapshot time, s (default: the end of the run)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", args->threads,
+                  "Threads for the per-vehicle work of each step (controllers, ideal dynamics, safety monitor); "
+                  "results are identical for any N (default 1)")
+      ->check(CLI::Range(1, 64));
   cmd->callback([args, &exit_code] { exit_code = do_run(*args); });
 }
 

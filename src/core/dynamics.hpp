@@ -21,6 +21,16 @@ class Dynamics {
   virtual void reset(std::span<const VehicleState> initial) = 0;
   /// Advances by dt seconds: reads goals, writes the new states (poses read back from the backend).
   virtual void step(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states) = 0;
+  /// True if step() advances each vehicle on its own (no shared state), so that step_vehicles() over disjoint
+  /// ranges, run concurrently, gives exactly what step() gives (the ideal backend; not Box2D's one world).
+  virtual bool steps_vehicles_independently() const { return false; }
+  /// Advances vehicles [begin, end) only; meaningful only when steps_vehicles_independently() (else: step()).
+  virtual void step_vehicles(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states,
+                             std::size_t begin, std::size_t end) {
+    (void)begin;
+    (void)end;
+    step(goals, dt, states);
+  }
   /// Cumulative count of vehicle-vehicle contacts that began (0 for backends without contacts).
   virtual long vehicle_contacts() const { return 0; }
   /// Cumulative count of vehicle-obstacle (shelf, wall) contacts that began (0 for backends without contacts).

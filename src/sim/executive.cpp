@@ -150,7 +150,11 @@ bool end_at_next_stop(WorldState& w, int v) {
 }
 
 void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals) {
-  for (int v = 0; v < m.sc.vehicle_count; ++v) {
+  run_controllers(m, w, goals, 0, m.sc.vehicle_count);
+}
+
+void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals, int begin, int end) {
+  for (int v = begin; v < end; ++v) {
     const VehicleRuntime& r = w.vehicles[v];
     const VehicleState& s = w.states[v];
     MotionGoal& g = goals[v];

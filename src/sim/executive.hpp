@@ -42,6 +42,9 @@ bool end_at_next_stop(WorldState& w, int v);
 
 /// Controllers: fills `goals` (one per vehicle) with what each vehicle asks of the dynamics this step.
 void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals);
+/// The controllers of vehicles [begin, end) only (each reads the world and writes its own goal: ranges may run
+/// concurrently).
+void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionGoal>& goals, int begin, int end);
 
 /// Executors, after the dynamics step: odometry, then the segments that ended (chained), starting the next ones;
 /// `before` holds the states before the step.

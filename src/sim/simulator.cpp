@@ -14,6 +14,7 @@ namespace {
 
 constexpr std::uint64_t kFaultStreamSalt = 0x5EED0FFA17ull;  // fault_rng seed = scenario seed ^ this
 constexpr long kProgressEverySteps = 1000;                  // run_until calls `progress` this often, steps
+constexpr int kMinVehiclesPerThread = 128;  // per-vehicle work of fewer vehicles per thread stays on one thread
 
 }  // namespace
 
@@ -165,9 +166,23 @@ void Simulator::plan(int v, double cost_scale, bool commit) {
 void Simulator::step() {
   if (w_.step % round_steps_ == 0) hub_round();
   update_rogues(model_, w_);
-  run_controllers(model_, w_, goals_);
+  const int n = sc_.vehicle_count;
+  if (pool_) {
+    pool_->run(n, [this](int b, int e, int) { run_controllers(model_, w_, goals_, b, e); }, kMinVehiclesPerThread);
+  } else {
+    run_controllers(model_, w_, goals_);
+  }
   before_ = w_.states;
-  dyn_->step(goals_, sc_.dt, w_.states);
+  if (pool_ && dyn_->steps_vehicles_independently()) {
+    pool_->run(
+        n,
+        [this](int b, int e, int) {
+          dyn_->step_vehicles(goals_, sc_.dt, w_.states, static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+        },
+        kMinVehiclesPerThread);
+  } else {
+    dyn_->step(goals_, sc_.dt, w_.states);
+  }
   ++w_.step;
   w_.time = static_cast<double>(w_.step) * sc_.dt;
   advance_executors(model_, w_, before_);
@@ -178,6 +193,15 @@ void Simulator::step() {
   if (strict_ && (!first.empty() || w_.safety.vehicle_contacts > 0 || w_.safety.obstacle_contacts > 0)) {
     throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"
                                     : first);
+  }
+}
+
+void Simulator::set_threads(int threads) {
+  monitor_.set_pool(nullptr);
+  pool_.reset();
+  if (threads > 1) {
+    pool_ = std::make_unique<WorkerPool>(threads);
+    monitor_.set_pool(pool_.get(), kMinVehiclesPerThread);
   }
 }
 

@@ -20,6 +20,7 @@
 #include "src/sim/safety_monitor.hpp"
 #include "src/sim/stall_priority.hpp"
 #include "src/sim/sim_model.hpp"
+#include "src/sim/worker_pool.hpp"
 #include "src/sim/world_state.hpp"
 
 namespace hw {
@@ -61,6 +62,13 @@ class Simulator {
   void run_until(double t, const std::function<void(const Simulator&)>& progress = {});
   /// In strict mode step() throws SafetyAbort at the first invariant violation.
   void set_strict(bool strict) { strict_ = strict; }
+  /// Runs the per-vehicle work of each physics step (controllers, the ideal backend's step, the safety monitor's
+  /// I2/I3 checks) on `threads` threads, split by vehicle ranges; hub rounds (planners, reservations) and everything
+  /// else stay in order on the calling thread. Results are bit-identical for any thread count. 1 (the default):
+  /// no worker threads.
+  void set_threads(int threads);
+  /// The thread count set by set_threads (1 by default).
+  int threads() const { return pool_ ? pool_->parts() : 1; }
 
   /// The constant model.
   const Scenario& scenario() const { return sc_; }
@@ -94,6 +102,7 @@ class Simulator {
   PlannerOptions opt_;
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Dynamics> dyn_;
+  std::unique_ptr<WorkerPool> pool_;  // per-vehicle work of a step on threads (nullptr: one thread)
   SimModel model_;
   WorldState w_;
   SafetyMonitor monitor_;

@@ -125,22 +125,7 @@ void write_plot(const std::string& dir, const Maneuver& m, const TrackTrace& ide
       << "plot '" << dat.string() << "' u 1:10 w l lw 2 t 'position error'\n"
       << "unset multiplot\n";
   }
-  const fs::path log = fs::path(dir) / ("track_" + m.name + ".log.tmp");
-  const std::string cmd = "gnuplot '" + gp.string() + "' > '" + log.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  std::string msg;
-  if (rc != 0) {
-    std::ifstream in(log);
-    std::getline(in, msg);
-  }
-  fs::remove(dat);
-  fs::remove(gp);
-  fs::remove(log);
-  if (rc != 0) {
-    fs::remove(png.string() + ".tmp");
-    throw std::runtime_error("gnuplot failed for " + png.string() + (msg.empty() ? "" : ": " + msg));
-  }
-  fs::rename(png.string() + ".tmp", png);
+  run_gnuplot_script(gp.string(), dat.string(), png.string());
 }
 
 int do_track(const TrackArgs& a) {

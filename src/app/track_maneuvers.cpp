@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <numbers>
 
 #include "src/sim/safety_monitor.hpp"
@@ -169,6 +173,26 @@ TrackMetrics worst_of(const std::vector<TrackMetrics>& all) {
     w.violations += m.violations;
   }
   return w;
+}
+
+void run_gnuplot_script(const std::string& gp, const std::string& dat, const std::string& png) {
+  namespace fs = std::filesystem;
+  const std::string log = png + ".log.tmp";
+  const std::string cmd = "gnuplot '" + gp + "' > '" + log + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::string msg;
+  if (rc != 0) {
+    std::ifstream in(log);
+    for (std::string l; std::getline(in, l);) msg += (msg.empty() ? "" : " / ") + l;
+  }
+  fs::remove(dat);
+  fs::remove(gp);
+  fs::remove(log);
+  if (rc != 0) {
+    fs::remove(png + ".tmp");
+    throw std::runtime_error("gnuplot failed for " + png + (msg.empty() ? "" : ": " + msg));
+  }
+  fs::rename(png + ".tmp", png);
 }
 
 }  // namespace hw

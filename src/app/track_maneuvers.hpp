@@ -79,4 +79,8 @@ TrackMetrics compare_traces(const std::string& name, const Grid& grid, const Tra
 /// Worst case over maneuvers (name "worst"; arrival_dt_s is the one of largest magnitude).
 TrackMetrics worst_of(const std::vector<TrackMetrics>& all);
 
+/// Runs gnuplot on script `gp` (which writes `png` + ".tmp"), removes `gp`, the data file `dat` and gnuplot's log,
+/// and moves the image into place; throws std::runtime_error with gnuplot's output when it fails.
+void run_gnuplot_script(const std::string& gp, const std::string& dat, const std::string& png);
+
 }  // namespace hw

@@ -165,22 +165,7 @@ void write_mismatch_sweep(const std::string& dir, const std::vector<MismatchPoin
         << "' index k u 1:3 w lp pt 7 ps 0.6 t word('" << names << "', k + 1)\n"
         << "unset multiplot\n";
     }
-    const fs::path log = fs::path(dir) / ("mismatch_" + a.name + ".log.tmp");
-    const std::string cmd = "gnuplot '" + gp.string() + "' > '" + log.string() + "' 2>&1";
-    const int rc = std::system(cmd.c_str());
-    std::string msg;
-    if (rc != 0) {
-      std::ifstream in(log);
-      for (std::string l; std::getline(in, l);) msg += (msg.empty() ? "" : " / ") + l;
-    }
-    fs::remove(dat);
-    fs::remove(gp);
-    fs::remove(log);
-    if (rc != 0) {
-      fs::remove(png.string() + ".tmp");
-      throw std::runtime_error("gnuplot failed for " + png.string() + (msg.empty() ? "" : ": " + msg));
-    }
-    fs::rename(png.string() + ".tmp", png);
+    run_gnuplot_script(gp.string(), dat.string(), png.string());
   }
 }
 

@@ -14,7 +14,7 @@ std::vector<int> ids(int n) {
   std::uint32_t x = 12345;
   for (int k = 0; k < n; ++k) {
     x = x * 1103515245u + 12345u;
-    out.push_back(k % 3 == 0 ? k * 153600 : static_cast<int>(x >> 1));
+    out.push_back(k % 3 == 0 ? (k / 3) * 153600 : static_cast<int>(x >> 1));  // (k / 3) * 153600 < 2^31
   }
   return out;
 }

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "planning/distance_table.hpp"
+#include "src/core/distance_table.hpp"
 
 namespace hw {
 

@@ -2,12 +2,26 @@
 
 #include <algorithm>
 
+#include "src/core/distance_table.hpp"
+
 namespace hw {
+namespace {
+
+/// How far v still has to go: the route length to its target (breadth-first, around obstacles) on a map with
+/// obstacles, the Manhattan distance (equal to it) on an open grid, cells. A detour around a shelf block is then
+/// progress, not a stall.
+int distance_to_go(const Grid& grid, Cell from, Cell target) {
+  if (!grid.has_obstacles()) return grid.manhattan(from, target);
+  const std::int32_t d = distance_table_for(grid).distance(from, target);
+  return d == DistanceTable::kUnreachable ? grid.cells() : d;
+}
+
+}  // namespace
 
 void note_progress(const SimModel& m, WorldState& w, int v) {
   VehicleRuntime& r = w.vehicles[v];
   const VehicleState& s = w.states[v];
-  r.best_distance = r.has_target ? m.grid.manhattan(m.grid.cell_at(s.x, s.y), r.target) : 0;
+  r.best_distance = r.has_target ? distance_to_go(m.grid, m.grid.cell_at(s.x, s.y), r.target) : 0;
   r.last_progress = w.time;
 }
 
@@ -25,7 +39,7 @@ void update_stalls(const SimModel& m, WorldState& w) {
     if (!r.active || !r.has_target) {
       r.last_progress = w.time;
     } else {
-      const int d = grid.manhattan(grid.cell_at(s.x, s.y), r.target);
+      const int d = distance_to_go(grid, grid.cell_at(s.x, s.y), r.target);
       if (d < r.best_distance) {
         r.best_distance = d;
         r.last_progress = w.time;

@@ -57,7 +57,7 @@ struct VehicleRuntime {
                                                                    ///< (infinity: none pending)
   double active_time = 0.0;     ///< time spent active, s
   double active_distance = 0.0; ///< distance travelled while active, cells
-  int best_distance = 0;        ///< stall detector: closest Manhattan distance to the target so far, cells
+  int best_distance = 0;        ///< stall detector: shortest distance to go to the target so far (route length), cells
   double last_progress = 0.0;   ///< stall detector: last time it got closer to its target (or was inactive), s
   int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1
   bool priority_planned = false; ///< stall priority: has planned with priority since it last got priority

@@ -32,6 +32,25 @@ duration: 60
   EXPECT_EQ(sim->summary().stalls_open, 1);
 }
 
+TEST(StallDetector, ADetourAroundAWallIsProgress) {
+  // Target [0, 2] lies just beyond a wall (row 1, columns 0-14): the route runs 15 cells east, two north and 15
+  // back west, so the Manhattan distance only grows for the first ~20 s. The route length shrinks every cell, so
+  // the detector (route length on maps with obstacles) reports nothing; with the Manhattan distance it would report
+  // a stall after 10 s.
+  auto sim = test::sim_from_yaml(R"(
+grid: {size: 20, wrap: false, obstacles: [[0, 1], [1, 1], [2, 1], [3, 1], [4, 1], [5, 1], [6, 1], [7, 1], [8, 1], [9, 1], [10, 1], [11, 1], [12, 1], [13, 1], [14, 1]]}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [0, 0], heading: H, targets: [[0, 2]]}
+monitor: {stall_after: 10}
+duration: 80
+)");
+  sim->run_until(80.0);
+  EXPECT_EQ(sim->summary().missions_completed, 1);
+  EXPECT_TRUE(sim->world().stalls.empty());
+}
+
 TEST(StallDetector, NoStallWhenTheWayIsFree) {
   auto sim = test::sim_from_yaml(R"(
 grid: {size: 20}

@@ -1,4 +1,4 @@
-#include "planning/distance_table.hpp"
+#include "src/core/distance_table.hpp"
 
 #include <cmath>
 #include <limits>

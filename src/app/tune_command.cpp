@@ -35,6 +35,7 @@ struct TuneArgs {
   int starts = 1;
   std::uint64_t start_seed = 1;
   int jobs = 0;
+  std::string objective = "avg_speed";  // run-JSON field maximised: avg_speed (cells/s) or throughput (missions/s)
   RunOptions opt;
   std::vector<std::string> includes;
   bool quiet = false;
@@ -79,8 +80,13 @@ const ParamSpec* find_spec(const std::vector<ParamSpec>& specs, const std::strin
   return nullptr;
 }
 
+/// Unit of a tuning objective (a run-JSON field).
+std::string objective_unit(const std::string& objective) { return objective == "throughput" ? "missions/s" : "cells/s"; }
+
 int do_tune(const TuneArgs& a) {
   if (a.seeds < 1) throw InputError("--seeds", 0, 0, "must be at least 1");
+  const std::string& obj = a.objective;
+  const std::string unit = objective_unit(obj);
   // The scenario with the run options applied and the planner chosen; validated before any run.
   RunOptions opt = a.opt;
   opt.planner = a.planner;
@@ -130,7 +136,7 @@ int do_tune(const TuneArgs& a) {
       for (int s = 0; s < a.seeds; ++s) {
         const RunOutcome& o = outs[k * a.seeds + s];
         if (!o.ok) throw std::runtime_error("tune run failed: " + o.error);
-        sum += o.json.at("avg_speed").get<double>();
+        sum += o.json.at(obj).get<double>();
       }
       scores.push_back(sum / a.seeds);
       ++evals;
@@ -138,8 +144,8 @@ int do_tune(const TuneArgs& a) {
         std::string what;
         for (const auto& [kk, v] : pts[k]) what += (what.empty() ? "" : " ") + kk + "=" + num(v);
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::fprintf(stderr, "tune %s [%3d, %.0f s] %s -> %.4f cells/s\n", a.planner.c_str(), evals, el, what.c_str(),
-                     scores.back());
+        std::fprintf(stderr, "tune %s [%3d, %.0f s] %s -> %.4f %s\n", a.planner.c_str(), evals, el, what.c_str(),
+                     scores.back(), unit.c_str());
       }
     }
     return scores;
@@ -158,8 +164,8 @@ int do_tune(const TuneArgs& a) {
   std::ostringstream y;
   y << "# Tuned by: " << cmdline << "\n";
   y << "# " << base.grid_size << "x" << base.grid_size << ", " << base.vehicle_count << " vehicles, " << base.duration
-    << " s, dynamics " << base.dynamics << "; score = mean avg_speed over seeds 1.." << a.seeds << "\n";
-  y << "# defaults " << num(res.start_score) << " cells/s -> tuned " << num(res.best_score) << " cells/s ("
+    << " s, dynamics " << base.dynamics << "; score = mean " << obj << " over seeds 1.." << a.seeds << "\n";
+  y << "# defaults " << num(res.start_score) << " " << unit << " -> tuned " << num(res.best_score) << " " << unit << " ("
     << res.trace.size() << " points, " << res.trace.size() * a.seeds << " runs, " << num(wall) << " s wall)\n";
   if (multi.starts.size() > 1) {
     y << "# " << multi.starts.size() << " starts (--start-seed " << a.start_seed << "):\n";
@@ -170,22 +176,23 @@ int do_tune(const TuneArgs& a) {
   y << fragment_yaml(a.planner, res.best);
   std::ostringstream m;
   m << "### Tuned parameters: " << a.planner << "\n\n";
-  m << "Coordinate-wise line search on mean average speed over seeds 1.." << a.seeds << " (" << base.grid_size << "x"
-    << base.grid_size << " torus, " << base.vehicle_count << " vehicles, density "
-    << num(base.vehicle_count / double(base.grid_size * base.grid_size)) << ", " << base.duration
-    << " s simulated, dynamics " << base.dynamics << "). Command: `" << cmdline << "`\n\n";
+  const int rows = base.grid_height > 0 ? base.grid_height : base.grid_size;
+  m << "Coordinate-wise line search on mean " << obj << " over seeds 1.." << a.seeds << " (" << base.grid_size << "x"
+    << rows << (base.wrap ? " torus, " : " bounded grid, ") << base.vehicle_count << " vehicles";
+  if (base.wrap) m << ", density " << num(base.vehicle_count / double(base.grid_size * rows));
+  m << ", " << base.duration << " s simulated, dynamics " << base.dynamics << "). Command: `" << cmdline << "`\n\n";
   m << "| parameter | meaning | default | tuned |\n|---|---|---|---|\n";
   for (const auto& p : params) {
     const ParamSpec* s = find_spec(specs, p.key);
     m << "| `" << p.key << "` | " << (s ? s->doc : "") << " | " << num(res.start.at(p.key)) << " | **"
       << num(res.best.at(p.key)) << "** |\n";
   }
-  m << "| avg_speed (cells/s) | mean over seeds | " << num(res.start_score) << " | **" << num(res.best_score)
+  m << "| " << obj << " (" << unit << ") | mean over seeds | " << num(res.start_score) << " | **" << num(res.best_score)
     << "** |\n\n";
   if (multi.starts.size() > 1) {
     m << "Starts (the defaults, then " << multi.starts.size() - 1 << " random, `--start-seed " << a.start_seed
       << "`); each search stops when a pass changes nothing or after " << a.passes << " passes:\n\n";
-    m << "| start | its avg_speed | search ended at | its avg_speed | passes |\n|---|---|---|---|---|\n";
+    m << "| start | its " << obj << " | search ended at | its " << obj << " | passes |\n|---|---|---|---|---|\n";
     for (const TuneStart& st : multi.starts)
       m << "| " << point_text(st.start) << " | " << num(st.start_score) << " | " << point_text(st.best) << " | "
         << num(st.best_score) << " | " << st.passes << " |\n";
@@ -195,8 +202,8 @@ int do_tune(const TuneArgs& a) {
     << multi.starts.size() << " start(s), " << num(wall) << " s wall.\n";
   write_file_atomic(a.out, y.str());
   write_file_atomic(md, m.str());
-  std::printf("%s: avg_speed %.4f (defaults) -> %.4f cells/s (tuned) after %zu points; wrote %s and %s\n",
-              a.planner.c_str(), res.start_score, res.best_score, res.trace.size(), a.out.c_str(), md.c_str());
+  std::printf("%s: %s %.4f (defaults) -> %.4f %s (tuned) after %zu points; wrote %s and %s\n",
+              a.planner.c_str(), obj.c_str(), res.start_score, res.best_score, unit.c_str(), res.trace.size(), a.out.c_str(), md.c_str());
   for (const auto& [k, v] : res.best) std::printf("  %s = %s (default %s)\n", k.c_str(), num(v).c_str(), num(res.start.at(k)).c_str());
   return 0;
 }
@@ -205,7 +212,7 @@ int do_tune(const TuneArgs& a) {
 
 void add_tune_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<TuneArgs>();
-  CLI::App* cmd = app.add_subcommand("tune", "Line-search planner parameters on mean average speed over seeds");
+  CLI::App* cmd = app.add_subcommand("tune", "Line-search planner parameters on mean average speed (or throughput) over seeds");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   cmd->add_option("--planner", args->planner, "Planner to tune")->required();
   cmd->add_option("--params", args->params, "Comma-separated parameter keys, searched in this order")->required();
@@ -219,6 +226,9 @@ void add_tune_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 100));
   cmd->add_option("--start-seed", args->start_seed, "Seed of the random starting points (default 1)");
   cmd->add_option("--jobs,-j", args->jobs, "Parallel runs (default: number of cores)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--objective", args->objective,
+                  "Run-JSON field to maximise, mean over seeds: avg_speed (cells/s, default) or throughput (missions/s)")
+      ->check(CLI::IsMember({"avg_speed", "throughput"}));
   cmd->add_option("--dynamics", args->opt.dynamics, "Dynamics backend");
   cmd->add_option("--vehicles", args->opt.vehicles, "Number of vehicles");
   cmd->add_option("--duration", args->opt.duration, "Simulated time per run, s");

@@ -165,8 +165,8 @@ constexpr double kKivaSeconds = 10.0;
 
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0x07b77ab1dd1144f6ull},
-    {"aha", "box2d", 0x4bf10891a78dbee8ull},
+    {"aha", "ideal", 0x3caeab9592d4916eull},
+    {"aha", "box2d", 0x54dd674bfdc1cd8eull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -5,7 +5,7 @@ set: {planner: {congestion: {enabled: true}}}
 by: {vehicles: ../../assets/results/fig12/by_density.yaml}
 sweep:
   faults.visibility: [silent, visible]
-  vehicles: [40, 80, 120, 160]
+  vehicles: [40, 80, 120, 160, 200]
   seed: [11, 12, 13, 14, 15]
 plot:
   x: vehicles

@@ -55,6 +55,7 @@ struct Encounters {
   std::span<const int> yield_to = {};  // stall priority: vehicles whose stays are hard constraints
   const Limits* lim = nullptr;          // for the yield test (set when yield_to is not empty)
   YieldTest yield = {};
+  const FhaLanes* lanes = nullptr;  // lane prior (lane_cost), null when off or for a priority plan
   // A hard constraint (stall priority): a step meeting a vehicle yielded to.
   double yield_cost(const StepQuery& q) const {
     return !yield_to.empty() && yield_conflict(hub, yield_to, *lim, yield, self, now, q) ? kYieldBlocked : 0.0;
@@ -85,6 +86,7 @@ struct Encounters {
   // The layer (from, t_from, d): this vehicle stays in `from` until t_next, as a published trajectory would.
   double penalty(const StepQuery& q) const {
     double c = congestion_cost(hub, q.to, q.d);
+    if (lanes && !lanes->allows(q.from, q.d)) c += p.lane_cost;  // a move against the lane (Rot and Wait never are)
     if (scale > 0.0 && q.t_from <= p.horizon) {
       const auto st = near(q.from);
       c += scale * encounter_sum(p, st.begin(), st.end(), q.d, q.d_in, (now + q.t_from) - p.time_tol,
@@ -171,6 +173,13 @@ PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   const double scale = req.priority ? 0.0 : req.cost_scale;
   Encounters pol{hub, p_, req.vehicle, req.now, scale, &scratch_, req.yield_to, &req.limits,
                  YieldTest{p_.horizon, p_.time_tol, p_.final_hold, hub.grid().index(req.start.cell)}};
+  if (lane_rule_ && !req.priority) {  // a priority vehicle takes its shortest way, lanes or not
+    if (!lanes_ || lanes_grid_ != hub.grid().id()) {
+      lanes_.emplace(hub.grid(), *lane_rule_);
+      lanes_grid_ = hub.grid().id();
+    }
+    pol.lanes = &*lanes_;
+  }
   engine_.search(hub.grid(), req.limits, spec, pol, result_);
   return to_plan_result(hub.grid(), req, result_);
 }

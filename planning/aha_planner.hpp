@@ -2,8 +2,10 @@
 /// \file The Adaptive Highways Algorithm (paper Eq. 6): a time-augmented A* that prices predicted encounters
 /// with the other vehicles' published trajectories by type, using the hub's per-cell space-time index.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "planning/fha_lanes.hpp"
 #include "planning/search_engine.hpp"
 #include "src/core/planner.hpp"
 
@@ -20,13 +22,16 @@ struct AhaParams {
   double horizon = 20.0;       ///< encounters are priced and waits planned only this far ahead, s
   double final_hold = 2.0;     ///< a vehicle at the end of its trajectory is assumed to stay this long, s
   long max_expansions = 20000; ///< search bound; beyond it the vehicle waits and retries
+  double lane_cost = 0.0;      ///< lane prior: extra cost of a move against the one-way lane FHA would use there, s (0: off)
 };
 
 /// "aha": time-augmented A* with encounter costs delta_h / delta_s / delta_block / delta_0.
 class AhaPlanner final : public Planner {
  public:
-  /// An AHA planner with the given parameters.
-  explicit AhaPlanner(const AhaParams& p) : p_(p) {}
+  /// An AHA planner with the given parameters; with lane_cost > 0, `lane_rule` names the lanes priced (built from
+  /// the hub's grid at the first plan).
+  explicit AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule = std::nullopt)
+      : p_(p), lane_rule_(p.lane_cost > 0.0 ? lane_rule : std::nullopt) {}
   /// "aha".
   std::string_view name() const override { return "aha"; }
   /// Fastest path with encounter costs, waits allowed within the horizon.
@@ -52,6 +57,9 @@ class AhaPlanner final : public Planner {
 
  private:
   AhaParams p_;
+  std::optional<LaneRule> lane_rule_;  // lanes priced by lane_cost, none when it is 0
+  std::optional<FhaLanes> lanes_;      // built for the grid lanes_grid_ on first use
+  std::uint64_t lanes_grid_ = 0;
   SearchEngine engine_;
   SearchResult result_;
   Scratch scratch_;

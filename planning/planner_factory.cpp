@@ -47,6 +47,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"horizon", 20.0, 0.0, 1000.0, "encounters are priced and waits planned only this far ahead, s"},
       {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound in expanded nodes; beyond it the vehicle waits, retries"},
+      {"lane_cost", 0.0, 0.0, 1e6,
+       "lane prior: extra cost of a move against the one-way lane FHA would use in that cell, s (0: off)"},
       {"priority_after", 10.0, 0.0, 1e6,
        "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
   };
@@ -166,7 +168,13 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
     a.horizon = get("horizon");
     a.final_hold = get("final_hold");
     a.max_expansions = static_cast<long>(get("max_expansions"));
-    return std::make_unique<AhaPlanner>(a);
+    a.lane_cost = get("lane_cost");
+    if (a.lane_cost <= 0.0) return std::make_unique<AhaPlanner>(a);
+    // The lanes FHA would use here; a soft prior need not keep every target reachable, so a floor no layout
+    // serves still gets the map's aisles.
+    const Grid grid = sc.make_grid();
+    const std::optional<LaneRule> rule = choose_lane_rule(grid, fha_targets(sc, grid));
+    return std::make_unique<AhaPlanner>(a, rule ? *rule : (grid.has_obstacles() ? LaneRule::Aisles : LaneRule::Parity));
   }
   if (name == "whca") {
     WhcaParams w;

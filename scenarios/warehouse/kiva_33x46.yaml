@@ -7,6 +7,7 @@ missions: {targets: endpoints, starts: free}
 vehicles: {count: 100}
 planner:
   name: aha
+  aha: {lane_cost: 2}   # lane prior: +2 s per move against the aisle lanes FHA uses here (docs/warehouse.md)
   whca: {window: 30, period: 0}
 seed: 1
 duration: 200

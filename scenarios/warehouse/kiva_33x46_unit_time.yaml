@@ -8,6 +8,7 @@ limits: {v_max: 1, accel: inf}
 dynamics: ideal
 planner:
   name: whca
+  aha: {lane_cost: 2}   # with --planner aha: the lane prior (docs/warehouse.md)
   whca: {window: 30, period: 0}
 seed: 1
 duration: 200

@@ -40,8 +40,8 @@ struct RunSummary {
   double throughput = 0.0;       ///< missions per simulated second
   long plans = 0;                ///< successful plan() calls
   long failed_plans = 0;         ///< plan() calls that found no path
-  double plan_time_mean_us = 0;  ///< mean wall time of one plan() call, microseconds
-  double plan_time_max_us = 0;   ///< longest plan() call, microseconds
+  double plan_time_mean_us = 0;  ///< mean CPU time (thread) of one plan() call, microseconds
+  double plan_time_max_us = 0;   ///< longest plan() call (thread CPU time), microseconds
   SafetyCounts safety;           ///< invariant violations and contacts
   double min_margin_cells = 0.0;  ///< smallest safety margin so far (SafetyMonitor::min_margin), NaN unless monitor.margin
   long faults_injected = 0;      ///< failures, delayed grants and lost messages injected

@@ -81,6 +81,37 @@ TEST(AhaPlanner, DetoursForAHeadOnTrajectoryAndGoesStraightWhenItIsCheap) {
   EXPECT_LT(s.trajectory.arrival(), r.trajectory.arrival());
 }
 
+TEST(AhaPlanner, LaneCostKeepsToTheLanesWhenTheDetourIsCheaperThanThePenalties) {
+  // 10x10 torus, paper lanes: row 3 runs W. From [2, 3] to [6, 3] the shortest way is 4 cells E, against the lane;
+  // with lane_cost 10 s per such move, the 6 cells W round the torus (all with the lane) are cheaper.
+  const Grid g(10, true);
+  Hub hub(g, 1);
+  const FhaLanes lanes(g, LaneRule::Parity);
+  auto against = [&](const Trajectory& tr) {
+    int n = 0;
+    for (std::size_t k = 0; k + 1 < tr.steps.size(); ++k)
+      n += !lanes.allows(g.index(tr.steps[k].s.cell), tr.steps[k].d);
+    return n;
+  };
+  AhaParams p;
+  AhaPlanner plain(p);
+  const PlanResult a = plain.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub);
+  ASSERT_TRUE(a.found);
+  EXPECT_EQ(against(a.trajectory), 4);
+  p.lane_cost = 10.0;
+  AhaPlanner laned(p, LaneRule::Parity);
+  const PlanResult b = laned.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub);
+  ASSERT_TRUE(b.found);
+  EXPECT_EQ(against(b.trajectory), 0);
+  EXPECT_GT(b.trajectory.arrival(), a.trajectory.arrival());  // the longer way round
+  // A small lane cost does not pay for two extra cells (2 s at v-bar = 1): 4 x 0.25 s < 2 s.
+  p.lane_cost = 0.25;
+  AhaPlanner light(p, LaneRule::Parity);
+  const PlanResult c = light.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub);
+  ASSERT_TRUE(c.found);
+  EXPECT_EQ(against(c.trajectory), 4);
+}
+
 TEST(AhaPlanner, WaitsForACrossingVehicle) {
   const Grid g(24, true);
   Hub hub(g, 2);

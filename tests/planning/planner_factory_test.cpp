@@ -6,6 +6,9 @@
 
 #include <string>
 
+#include "src/core/hub.hpp"
+#include "src/core/scenario.hpp"
+
 namespace hw {
 
 TEST(PlannerFactory, CatalogListsEveryPlannerWithItsParameters) {
@@ -22,6 +25,28 @@ TEST(PlannerFactory, CatalogListsEveryPlannerWithItsParameters) {
   bool has_delta_h = false;
   for (const ParamSpec& s : c.find("aha")->params) has_delta_h = has_delta_h || std::string(s.key) == "delta_h";
   EXPECT_TRUE(has_delta_h);
+}
+
+TEST(PlannerFactory, AhaLaneCostFromTheScenarioPricesTheLanesFhaWouldUse) {
+  // On a 10x10 torus FHA's lanes are the paper's parity lanes: row 3 runs W. With planner.aha.lane_cost the
+  // planner made from the scenario goes W round the torus from [2, 3] to [6, 3]; without it, 4 cells E.
+  auto first_move = [](const std::string& extra) {
+    const Scenario sc = parse_scenario("grid: {size: 10}\nvehicles: {count: 1}\nplanner: {name: aha" + extra + "}\n",
+                                       "<test>", planner_catalog());
+    PlannerOptions opt;
+    auto planner = make_planner(sc, opt);
+    const Grid g = sc.make_grid();
+    Hub hub(g, 1);
+    PlanRequest r;
+    r.vehicle = 0;
+    r.start = {{2, 3}, Orient::H};
+    r.goal = {6, 3};
+    const PlanResult res = planner->plan(r, hub);
+    EXPECT_TRUE(res.found);
+    return res.trajectory.steps.empty() ? Decision::Wait : res.trajectory.steps.front().d;
+  };
+  EXPECT_EQ(first_move(""), Decision::E);
+  EXPECT_EQ(first_move(", aha: {lane_cost: 10}"), Decision::W);
 }
 
 }  // namespace hw

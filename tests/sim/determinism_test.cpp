@@ -161,12 +161,13 @@ INSTANTIATE_TEST_SUITE_P(EveryPlannerBothBackends, DeterminismFleet, testing::Va
 // --- a warehouse floor: the 33x46 Kiva map (shelves, endpoints), AHA, both backends -------------------------------
 
 const std::string kKiva = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/warehouse/kiva_33x46.yaml";
-constexpr double kKivaSeconds = 10.0;
+constexpr double kKivaSeconds = 20.0;
 
-// Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds.
+// Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds (20 s: with the lane prior
+// the first mission ends after 10 s).
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0x3caeab9592d4916eull},
-    {"aha", "box2d", 0x54dd674bfdc1cd8eull},
+    {"aha", "ideal", 0xf3a71beefcf4c540ull},
+    {"aha", "box2d", 0x8d8fc1dacf14603eull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -27,23 +27,45 @@ def fmt_ci(xs):
 
 
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if not r.get("error")]
+# One line per combination of the swept keys other than vehicles and seed (planner, dynamics, lane_cost, ...).
+group_cols = [c for c in (rows[0].keys() if rows else []) if c.startswith("sweep.") and c not in ("sweep.vehicles", "sweep.seed")]
+if not group_cols:
+    group_cols = ["planner"]
+label = lambda r: ", ".join(f"{c.removeprefix('sweep.')}={r[c]}" if c.startswith("sweep.") and c != "sweep.planner" else r[c]
+                            for c in group_cols)
+
+
+def oldest_open(r):
+    """Age at the end of the run of the oldest stall still open, s (0 if none; '' if the stalls column is gone)."""
+    if not r.get("stalls"):
+        return None
+    import json
+    end = float(r["sim_time_s"])
+    ages = [end - e["detected_s"] for e in json.loads(r["stalls"]) if e.get("cleared_s") is None or e["cleared_s"] < 0]
+    return max(ages, default=0.0)
+
+
 order = []
 cells = defaultdict(list)
 for r in rows:
-    key = (r["sweep.planner"], int(r["sweep.vehicles"]))
+    key = (label(r), int(r["sweep.vehicles"]))
     if key[0] not in order:
         order.append(key[0])
     cells[key].append(r)
-print("| planner | vehicles | n | throughput (missions/s) | throughput_window (missions/s) | open stalls at end: mean (max) "
-      "| fewest missions of a vehicle (mean) | plan() mean (µs) | I1-I3 violations |")
-print("|---|---|---|---|---|---|---|---|---|")
+print("| run | vehicles | n | throughput (missions/s) | throughput_window (missions/s) | open stalls at end: mean (max) "
+      "| oldest open stall at end (s, max) | fewest missions of a vehicle (mean) | plan() mean (µs CPU) "
+      "| I1-I3 violations | contacts |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for p in order:
     for v in sorted(k[1] for k in cells if k[0] == p):
         rs = cells[(p, v)]
         f = lambda col: [float(r[col]) for r in rs]
         viol = sum(int(float(r[c])) for r in rs for c in
                    ("safety.reservation_overlaps", "safety.footprint_outside", "safety.cannot_stop"))
+        contacts = sum(int(float(r.get(c) or 0)) for r in rs for c in ("safety.vehicle_contacts", "safety.obstacle_contacts"))
         so = f("stalls_open")
+        ages = [a for a in (oldest_open(r) for r in rs) if a is not None]
+        age = f"{max(ages):.0f}" if ages else "–"
         print(f"| {p} | {v} | {len(rs)} | {fmt_ci(f('throughput'))} | {fmt_ci(f('throughput_window'))} | "
-              f"{sum(so) / len(so):.1f} ({max(so):.0f}) | {sum(f('missions_by_vehicle.min')) / len(rs):.1f} | "
-              f"{sum(f('plan_time_mean_us')) / len(rs):.0f} | {viol} |")
+              f"{sum(so) / len(so):.1f} ({max(so):.0f}) | {age} | {sum(f('missions_by_vehicle.min')) / len(rs):.1f} | "
+              f"{sum(f('plan_time_mean_us')) / len(rs):.0f} | {viol} | {contacts} |")

@@ -89,7 +89,7 @@ def main():
     gp = "\n".join([
         "set terminal pngcairo size 900,600", f"set output '{os.path.join(out, 'scaling.png')}'",
         "set logscale xy", "set xlabel 'vehicles'", "set ylabel 'CPU s per simulated s (after warm-up)'",
-        "set key top left", "set grid", "plot " + ", ".join(plots)])
+        "set key top left", "set grid", "set format x '%g'", "set format y '%g'", "plot " + ", ".join(plots)])
     try:
         subprocess.run(["gnuplot"], input=gp, text=True, check=True)
     finally:

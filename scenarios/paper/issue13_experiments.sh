@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Issue 13 experiments C6 and C8 as run for docs/results.md ("Issue 13: intervals, C6 and C8 in steady state"),
 # re-run on 17 Dec 2026 with the planners of main 7e04b33; everything under nice, at most two processes at once
-# (here beside the Fig. 11 runs, scenarios/paper/fig11_paper.sh).
+# (C6 beside the Fig. 11 final runs, then the C8 pieces two at a time).
 #   HW=build/highways scenarios/paper/issue13_experiments.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -16,11 +16,12 @@ python3 scenarios/paper/c6_table.py "$OUT/c6/results.csv" > "$OUT/c6/c6_table.md
 "${BENCH[@]}" --series-grids '' --series-vehicles 500,1000,2000,3500 --series-vehicles-grid 100 \
   --series-duration 500 --series-warmup 200 --out "$OUT/c8_fleet"
 # C8 at density 0.25: CPU per simulated second over [300 s, 600 s] (a 300 s warm-up is two mean mission times up
-# to 160x160). Run here for grids 20..120; 160, 200 and 5000 vehicles on 100x100 did not fit in the session:
-#   "${BENCH[@]}" --series-grids 160 --series-duration 600 --series-warmup 300 --out "$OUT/c8_grid160"
+# to 160x160), grids 20..120 in one process and 160 in a second one beside it.
+"${BENCH[@]}" --series-grids 20,40,60,80,100,120 --series-duration 600 --series-warmup 300 --out "$OUT/c8_grid"
+"${BENCH[@]}" --series-grids 160 --series-duration 600 --series-warmup 300 --out "$OUT/c8_grid160"
+# Not finished in the session (200x200 not started; 5000 on 100x100 started but stopped at the cut-off):
 #   "${BENCH[@]}" --series-grids 200 --series-duration 650 --series-warmup 350 --out "$OUT/c8_grid200"
 #   "${BENCH[@]}" --series-grids '' --series-vehicles 5000 --series-vehicles-grid 100 --series-duration 500 \
 #     --series-warmup 200 --out "$OUT/c8_fleet5000"
-"${BENCH[@]}" --series-grids 20,40,60,80,100,120 --series-duration 600 --series-warmup 300 --out "$OUT/c8_grid"
 # One fit per series over every piece that was run (points, exponent with its 95 % interval, log-log plot):
 python3 scenarios/paper/c8_fit.py "$OUT/c8" "$OUT"/c8_grid*/bench_series.csv "$OUT"/c8_fleet*/bench_series.csv

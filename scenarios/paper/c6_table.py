@@ -2,20 +2,16 @@
 """C6 table from a finished (or partial) c6_sweep sweep: mean ± 95 % CI of avg_speed per (delta_h, delta_s) at each
 t-hat, the optimum, and paired per-seed differences of the optimum against the other cells (statistics.md).
   python3 scenarios/paper/c6_table.py assets/results/c6/results.csv > assets/results/c6/c6_table.md"""
-import csv, math, sys
+import csv, os, sys
 from collections import defaultdict
 
-# t(0.975, dof) for dof 1..30
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
-        2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ci95 import ci as ci95  # noqa: E402
+
 
 def ci(xs):
-    n = len(xs)
-    m = sum(xs) / n
-    if n < 2:
-        return n, m, float("nan")
-    s = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
-    return n, m, T975[min(n - 1, 30) - 1] * s / math.sqrt(n)
+    m, h, n = ci95(xs)
+    return n, m, h
 
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if not r.get("error")]
 data = defaultdict(dict)  # (that, dh, ds) -> seed -> speed

@@ -16,8 +16,8 @@ import subprocess
 import sys
 from collections import defaultdict
 
-# t(0.975, dof) for dof 1..10
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ci95 import t975  # noqa: E402
 
 
 def fit(points):
@@ -35,7 +35,7 @@ def fit(points):
     if n < 3:
         return slope, icpt, float("nan"), r2
     se = math.sqrt(ssr / (n - 2) / sxx)
-    return slope, icpt, T975[min(n - 2, 10) - 1] * se, r2
+    return slope, icpt, t975(n - 2) * se, r2
 
 
 def main():

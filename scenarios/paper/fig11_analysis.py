@@ -18,7 +18,7 @@ import sys
 from collections import defaultdict
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fig12_analysis import ci  # noqa: E402  (mean, 95 % t half-width, n: one copy of the t-table)
+from ci95 import ci  # noqa: E402  (mean, 95 % t half-width, n: one copy of the t-table)
 
 
 def parse_fragment(path):

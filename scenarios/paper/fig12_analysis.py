@@ -5,23 +5,13 @@ Conventions (statistics.md): mean with n and a 95 % t-interval; paired per-seed 
 common seeds; a lead is significant only when its paired interval excludes 0.
 """
 import csv
-import math
+import os
 import statistics
 import sys
 from collections import defaultdict
 
-T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262, 10: 2.228,
-        11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131, 19: 2.093, 29: 2.045}
-
-
-def ci(xs):
-    """(mean, half-width of the 95 % t-interval, n)."""
-    n = len(xs)
-    m = statistics.fmean(xs)
-    if n < 2:
-        return m, float("nan"), n
-    t = T975.get(n - 1, 1.96 if n > 30 else 2.045)
-    return m, t * statistics.stdev(xs) / math.sqrt(n), n
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ci95 import ci  # noqa: E402  (mean, 95 % t half-width, n)
 
 
 def rows(path):

@@ -4,25 +4,15 @@ planner and fleet size, n runs, mean ± 95 % CI (t-based, docs/../shared statist
 throughput_window (missions/s), open stalls at the end (mean, max), the fewest missions of any vehicle (mean),
 mean plan() time (µs) and the I1-I3 violation total.
   python3 scenarios/warehouse/warehouse_table.py assets/results/warehouse/unit_time/results.csv"""
-import csv, math, sys
+import csv, json, os, sys
 from collections import defaultdict
 
-# t(0.975, dof) for dof 1..30
-T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
-        2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
-
-
-def ci(xs):
-    n = len(xs)
-    m = sum(xs) / n
-    if n < 2:
-        return m, float("nan")
-    s = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1))
-    return m, T975[min(n - 1, 30) - 1] * s / math.sqrt(n)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "paper"))
+from ci95 import ci  # noqa: E402  (mean, 95 % t half-width, n)
 
 
 def fmt_ci(xs):
-    m, h = ci(xs)
+    m, h, _ = ci(xs)
     return f"{m:.3f} ± {h:.3f}" if h == h else f"{m:.3f}"
 
 
@@ -39,7 +29,6 @@ def oldest_open(r):
     """Age at the end of the run of the oldest stall still open, s (0 if none; '' if the stalls column is gone)."""
     if not r.get("stalls"):
         return None
-    import json
     end = float(r["sim_time_s"])
     ages = [end - e["detected_s"] for e in json.loads(r["stalls"]) if e.get("cleared_s") is None or e["cleared_s"] < 0]
     return max(ages, default=0.0)

@@ -20,6 +20,7 @@
 #include "src/app/setup.hpp"
 #include "src/app/sweep_plot.hpp"
 #include "src/app/sweep_results.hpp"
+#include "src/core/cpu_clock.hpp"
 #include "src/core/input_error.hpp"
 #include "src/core/stats.hpp"
 

@@ -8,9 +8,5 @@ double rss_mib();
 double peak_rss_mib();
 /// Resets the kernel's peak-RSS counter (VmHWM) to the current RSS; false if not supported.
 bool reset_peak_rss();
-/// CPU time used by the calling thread, s.
-double thread_cpu_s();
-/// CPU time used by every thread of the process, s.
-double process_cpu_s();
 
 }  // namespace hw

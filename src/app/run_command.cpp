@@ -9,9 +9,9 @@
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
 #include "src/app/snapshot.hpp"
-#include "src/app/bench_memory.hpp"
 #include "src/app/lifelong_view.hpp"
 #include "src/app/steady_window.hpp"
+#include "src/core/cpu_clock.hpp"
 #include "src/core/input_error.hpp"
 
 namespace hw {

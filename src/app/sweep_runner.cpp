@@ -7,12 +7,12 @@
 #include <thread>
 
 #include "planning/planner_factory.hpp"
-#include "src/app/bench_memory.hpp"
 #include "src/app/lifelong_view.hpp"
 #include "src/app/run_json.hpp"
 #include "src/app/setup.hpp"
 #include "src/app/steady_window.hpp"
 #include "src/app/sweep_progress.hpp"
+#include "src/core/cpu_clock.hpp"
 
 namespace hw {
 namespace {

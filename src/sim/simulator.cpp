@@ -1,9 +1,9 @@
 #include "src/sim/simulator.hpp"
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 
+#include "src/core/cpu_clock.hpp"
 #include "src/sim/executive.hpp"
 #include "src/sim/faults.hpp"
 #include "src/sim/missions.hpp"
@@ -11,13 +11,6 @@
 
 namespace hw {
 namespace {
-
-/// CPU time consumed by the calling thread, microseconds.
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
 
 constexpr std::uint64_t kFaultStreamSalt = 0x5EED0FFA17ull;  // fault_rng seed = scenario seed ^ this
 constexpr long kProgressEverySteps = 1000;                  // run_until calls `progress` this often, steps
@@ -159,9 +152,9 @@ void Simulator::plan(int v, double cost_scale, bool commit) {
     if (commit && !req.yield_to.empty()) w_.vehicles[v].yield_after = w_.time + opt_.replan_after;
   }
   // CPU time of this thread, not wall time: on a shared machine wall time mostly measures the other processes.
-  const double t0 = thread_cpu_us();
+  const double t0 = thread_cpu_s();
   PlanResult res = planner_->plan(req, w_.hub);
-  const double us = thread_cpu_us() - t0;
+  const double us = 1e6 * (thread_cpu_s() - t0);
   w_.plan_time_total_us += us;
   w_.plan_time_max_us = std::max(w_.plan_time_max_us, us);
   if (commit) {

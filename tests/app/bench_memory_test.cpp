@@ -1,4 +1,4 @@
-// Process memory and CPU figures used by `highways bench`.
+// Process memory figures used by `highways bench`.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -24,13 +24,6 @@ TEST(BenchMemory, PeakFollowsATouchedAllocationAndCanBeReset) {
   }
   ASSERT_TRUE(reset_peak_rss());
   EXPECT_LT(peak_rss_mib(), before + 50.0);  // the freed block is no longer resident
-}
-
-TEST(BenchMemory, ThreadCpuTimeAdvancesWithWork) {
-  const double t0 = thread_cpu_s();
-  volatile double x = 0;
-  for (int i = 0; i < 20000000; ++i) x = x + 1e-9 * i;
-  EXPECT_GT(thread_cpu_s(), t0);
 }
 
 }  // namespace hw

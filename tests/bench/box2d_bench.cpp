@@ -7,7 +7,6 @@
 // Reports the median and p99 CPU time of single steps (this thread's CPU clock) and, per step, the fraction of bodies Box2D integrated (awake).
 // Not part of ctest: build/tests/box2d_bench [--benchmark_filter=10000]
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +15,7 @@
 
 #include "physics/box2d_alone.hpp"
 #include "physics/box2d_dynamics.hpp"
+#include "src/core/cpu_clock.hpp"
 #include "src/core/rng.hpp"
 
 namespace hw {
@@ -24,11 +24,7 @@ namespace {
 constexpr double kLeg = 20.0;  // cells a moving vehicle drives before it is sent on again
 
 /// CPU time of this thread, µs (robust to other jobs on a shared machine, unlike wall time).
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
+double thread_cpu_us() { return 1e6 * thread_cpu_s(); }
 
 struct Fleet {
   DynamicsDef def;

@@ -5,7 +5,6 @@
 // as they do in a run. Reports the median and p99 CPU time of single checks (this thread's CPU clock).
 // Not part of ctest: build/tests/monitor_bench [--benchmark_filter=10000]
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <map>
@@ -14,6 +13,7 @@
 #include <vector>
 
 #include "src/app/setup.hpp"
+#include "src/core/cpu_clock.hpp"
 #include "src/sim/safety_monitor.hpp"
 #include "src/sim/simulator.hpp"
 
@@ -21,11 +21,7 @@ namespace hw {
 namespace {
 
 /// CPU time of this thread, µs (robust to other jobs on a shared machine, unlike wall time).
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
+double thread_cpu_us() { return 1e6 * thread_cpu_s(); }
 
 /// The table-2 fleet on an L x L torus at density 0.25, run for 10 s (one per size, shared by the benchmarks).
 Simulator& fleet(int size) {

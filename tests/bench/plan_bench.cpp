@@ -5,23 +5,20 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <ctime>
 #include <map>
 #include <memory>
 #include <vector>
 
 #include "planning/planner_factory.hpp"
 #include "planning/search_engine.hpp"
+#include "src/core/cpu_clock.hpp"
 #include "src/core/rng.hpp"
 
 namespace hw {
 namespace {
 
-double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
+/// CPU time of this thread, µs (robust to other jobs on a shared machine, unlike wall time).
+double thread_cpu_us() { return 1e6 * thread_cpu_s(); }
 
 struct Fleet {
   int size_;

@@ -173,13 +173,7 @@ PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   const double scale = req.priority ? 0.0 : req.cost_scale;
   Encounters pol{hub, p_, req.vehicle, req.now, scale, &scratch_, req.yield_to, &req.limits,
                  YieldTest{p_.horizon, p_.time_tol, p_.final_hold, hub.grid().index(req.start.cell)}};
-  if (lane_rule_ && !req.priority) {  // a priority vehicle takes its shortest way, lanes or not
-    if (!lanes_ || lanes_grid_ != hub.grid().id()) {
-      lanes_.emplace(hub.grid(), *lane_rule_);
-      lanes_grid_ = hub.grid().id();
-    }
-    pol.lanes = &*lanes_;
-  }
+  if (lane_rule_ && !req.priority) pol.lanes = &lanes_.get(hub.grid(), *lane_rule_);  // priority: shortest way
   engine_.search(hub.grid(), req.limits, spec, pol, result_);
   return to_plan_result(hub.grid(), req, result_);
 }

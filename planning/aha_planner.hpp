@@ -58,8 +58,7 @@ class AhaPlanner final : public Planner {
  private:
   AhaParams p_;
   std::optional<LaneRule> lane_rule_;  // lanes priced by lane_cost, none when it is 0
-  std::optional<FhaLanes> lanes_;      // built for the grid lanes_grid_ on first use
-  std::uint64_t lanes_grid_ = 0;
+  LaneCache lanes_;
   SearchEngine engine_;
   SearchResult result_;
   Scratch scratch_;

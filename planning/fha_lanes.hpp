@@ -67,6 +67,24 @@ class FhaLanes {
   std::vector<std::uint8_t> mask_;  // per dense cell: bit Dir set if that move is allowed
 };
 
+/// The lanes of one rule for the grid a planner last planned on: built on first use, rebuilt when the grid (or the
+/// rule) changes. FHA and AHA's lane prior each keep one.
+class LaneCache {
+ public:
+  /// The lanes of `rule` on `grid`.
+  const FhaLanes& get(const Grid& grid, LaneRule rule) {
+    if (!lanes_ || grid_ != grid.id() || lanes_->rule() != rule) {
+      lanes_.emplace(grid, rule);
+      grid_ = grid.id();
+    }
+    return *lanes_;
+  }
+
+ private:
+  std::optional<FhaLanes> lanes_;
+  std::uint64_t grid_ = 0;
+};
+
 /// A free cell that cannot reach one of the targets under `lanes` (moves onto free cells only).
 struct LaneGap {
   int from = -1;    ///< dense index of the free cell

@@ -29,12 +29,8 @@ PlanResult RbaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   SearchSpec spec;
   spec.start = req.start;
   spec.goal = req.goal;
-  if (rule_ && (!lanes_ || lanes_grid_ != hub.grid().id())) {
-    lanes_.emplace(hub.grid(), *rule_);
-    lanes_grid_ = hub.grid().id();
-  }
   const ReservedCells policy{hub, req.vehicle, req.start.cell, delta_ * req.cost_scale, horizon_,
-                             rule_ ? &*lanes_ : nullptr};
+                             rule_ ? &lanes_.get(hub.grid(), *rule_) : nullptr};
   engine_.search(hub.grid(), req.limits, spec, policy, result_);
   return to_plan_result(hub.grid(), req, result_);
 }

@@ -27,9 +27,8 @@ class RbaPlanner final : public Planner {
  private:
   double delta_;
   double horizon_;
-  std::optional<LaneRule> rule_;   // one-way lanes (FHA), none for RBA
-  std::optional<FhaLanes> lanes_;  // built for the grid lanes_grid_ on first use
-  std::uint64_t lanes_grid_ = 0;
+  std::optional<LaneRule> rule_;  // one-way lanes (FHA), none for RBA
+  LaneCache lanes_;
   SearchEngine engine_;
   SearchResult result_;
 };

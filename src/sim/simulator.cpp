@@ -109,21 +109,34 @@ void Simulator::yield_to_priority() {
     const int x = y.vehicle;
     VehicleRuntime& r = w_.vehicles[x];
     if (!r.active) continue;
+    if (priority_.pushing(w_, x)) continue;  // carrying out a push: it keeps it (floors with obstacles)
     if (!can_plan_now(w_, x)) {
       // Its plan did not know of the priority vehicle: it stops at its next stop and plans there.
       if (w_.time >= r.yield_after && end_at_next_stop(w_, x)) r.yield_after = w_.time + opt_.replan_after;
       continue;
     }
-    // On the priority vehicle's path: pushed off it (ahead of it where it must); otherwise a plan around it.
-    PlanResult pushed;
-    if (pushes < kMaxPushes && priority_.plan_refuge(model_, w_, x, y.to, pushed.trajectory)) {
-      const VehicleState& s = w_.states[x];
-      pushed.found = true;
-      adopt_plan(model_, w_, x, std::move(pushed), {grid_.cell_at(s.x, s.y), orient_of(s.theta)});
-      // It keeps the push (is neither stopped nor re-planned for priority) until it has waited in its refuge.
-      r.priority_planned = true;
-      r.yield_after = w_.time + opt_.replan_after;
-      ++pushes;
+    // On the priority vehicle's path: pushed off it, with the vehicles ahead of it on the push's route; otherwise a
+    // plan around it.
+    if (pushes < kMaxPushes && priority_.plan_push(model_, w_, x, y.to, chain_) &&
+        pushes + static_cast<int>(chain_.size()) <= kMaxPushes) {
+      for (Push& p : chain_) {
+        const VehicleState& s = w_.states[p.vehicle];
+        PlanResult pushed;
+        pushed.trajectory = std::move(p.trajectory);
+        pushed.found = true;
+        adopt_plan(model_, w_, p.vehicle, std::move(pushed), {grid_.cell_at(s.x, s.y), orient_of(s.theta)});
+        VehicleRuntime& rp = w_.vehicles[p.vehicle];
+        if (grid_.has_obstacles()) {
+          priority_.note_push(w_, p.vehicle);
+        } else {
+          rp.priority_planned = true;  // open grids: as before chains (note_push) were added
+        }
+        rp.yield_after = w_.time + opt_.replan_after;
+        reservations_.reserve(model_, w_, p.vehicle);
+        reservations_.claim_after_turn(model_, w_, p.vehicle);
+        ++pushes;
+      }
+      continue;
     } else if (w_.time >= r.yield_after && planned < kMaxYieldPlans) {
       plan(x, 1.0, true);
       ++planned;

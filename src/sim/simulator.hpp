@@ -116,6 +116,7 @@ class Simulator {
   std::vector<int> planning_;           // scratch: vehicles that plan in this hub round
   StallPriority priority_;              // stall priority of this hub round
   std::vector<Yielder> yielders_;           // scratch: vehicles that must yield to a priority vehicle
+  std::vector<Push> chain_;                 // scratch: the vehicles of one push and their trajectories
 };
 
 }  // namespace hw

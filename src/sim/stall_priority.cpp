@@ -78,57 +78,38 @@ std::span<const int> StallPriority::path(int u) const {
   return k < 0 || k >= static_cast<int>(paths_.size()) ? std::span<const int>() : std::span<const int>(paths_[k]);
 }
 
-bool StallPriority::plan_refuge(const SimModel& m, const WorldState& w, int x, int u, Trajectory& out) const {
-  const Grid& g = m.grid;
-  const std::span<const int> up = path(u);
-  const auto at = [&](std::span<const int> p, int c) {
-    const auto it = std::find(p.begin(), p.end(), c);
-    return it == p.end() ? -1 : static_cast<int>(it - p.begin());
-  };
-  const VehicleState& s = w.states[x];
-  const int c0 = g.index(g.cell_at(s.x, s.y));
-  if (at(up, c0) <= 0) return false;  // not on u's path (or u's own cell)
-  const std::span<const int> ys = yield_to(x);
-  const auto on_any_path = [&](int c) {
-    for (int y : ys)
-      if (at(path(y), c) >= 0) return true;
+bool StallPriority::pushable(const WorldState& w, int q) const {
+  if (q < 0 || q >= static_cast<int>(rank_.size()) || rank_[q] >= 0 || !can_plan_now(w, q) || pushing(w, q))
     return false;
-  };
-  // Breadth-first over cells (N, S, E, W order: deterministic), at most kRefugeDepth deep.
-  std::vector<int> cells{c0}, parent{-1}, depth{0};
-  int found = -1;
-  for (std::size_t k = 0; k < cells.size() && found < 0; ++k) {
-    if (depth[k] >= kRefugeDepth) continue;
-    const int c = cells[k];
-    for (Dir d : {Dir::N, Dir::S, Dir::E, Dir::W}) {
-      Cell nb;
-      if (!g.neighbor(g.cell(c), d, nb)) continue;
-      const int n = g.index(nb);
-      if (std::find(cells.begin(), cells.end(), n) != cells.end()) continue;
-      const int j = at(up, n);
-      if (j >= 0 && at(up, c) != j - 1) continue;  // onto u's path only one step further along it
-      const int o = w.hub.owner(n), q = w.hub.occupant(n);
-      const bool taken = (o >= 0 && o != x) || (q >= 0 && q != x);
-      // A cell another vehicle holds is passable only further along u's path (that vehicle is pushed on ahead,
-      // and x waits for it behind); never u's own or a refuge.
-      if (taken && (j < 0 || o == u || q == u || rank_[o >= 0 ? o : q] >= 0)) continue;
-      cells.push_back(n);
-      parent.push_back(static_cast<int>(k));
-      depth.push_back(depth[k] + 1);
-      if (!taken && !on_any_path(n)) {
-        found = static_cast<int>(cells.size()) - 1;
-        break;
-      }
-    }
-  }
-  if (found < 0) return false;
-  std::vector<int> route;  // cells from c0 (exclusive) to the refuge
-  for (int k = found; k > 0; k = parent[k]) route.push_back(cells[k]);
-  std::reverse(route.begin(), route.end());
+  const VehicleState& s = w.states[q];
+  const int c = w.hub.grid().index(w.hub.grid().cell_at(s.x, s.y));
+  const int o = w.hub.owner(c);
+  return w.hub.occupant(c) == q && (o < 0 || o == q);
+}
+
+void StallPriority::note_push(const WorldState& w, int v) {
+  if (push_plans_.size() != w.vehicles.size()) push_plans_.assign(w.vehicles.size(), -1);
+  push_plans_[v] = w.vehicles[v].plans;
+}
+
+bool StallPriority::pushing(const WorldState& w, int v) const {
+  if (v < 0 || v >= static_cast<int>(push_plans_.size()) || push_plans_[v] < 0) return false;
+  const VehicleRuntime& r = w.vehicles[v];
+  return r.plans == push_plans_[v] && r.mode != Mode::Idle;
+}
+
+namespace {
+
+// Trajectory of vehicle v from where it stands (at rest) now along `route` (dense cells, each a neighbour of the
+// one before, its own cell excluded), turning where it must, then waiting kRefugeWait s.
+Trajectory route_trajectory(const SimModel& m, const WorldState& w, int v, std::span<const int> route) {
+  const Grid& g = m.grid;
+  const VehicleState& s = w.states[v];
   std::vector<Decision> decisions;
   std::vector<double> waits;
   Orient r = orient_of(s.theta);
-  Cell here = g.cell(c0);
+  Cell here = g.cell_at(s.x, s.y);
+  const Cell start = here;
   for (int c : route) {
     const Cell to = g.cell(c);
     Dir dir = Dir::N;
@@ -146,7 +127,77 @@ bool StallPriority::plan_refuge(const SimModel& m, const WorldState& w, int x, i
   }
   decisions.push_back(Decision::Wait);
   waits.push_back(kRefugeWait);
-  out = make_trajectory(g, {g.cell(c0), orient_of(s.theta)}, w.time, decisions, waits, m.sc.limits);
+  return make_trajectory(g, {start, orient_of(s.theta)}, w.time, decisions, waits, m.sc.limits);
+}
+
+}  // namespace
+
+bool StallPriority::plan_push(const SimModel& m, const WorldState& w, int x, int u, std::vector<Push>& out) const {
+  out.clear();
+  const Grid& g = m.grid;
+  const std::span<const int> up = path(u);
+  const auto at = [&](std::span<const int> p, int c) {
+    const auto it = std::find(p.begin(), p.end(), c);
+    return it == p.end() ? -1 : static_cast<int>(it - p.begin());
+  };
+  const VehicleState& s = w.states[x];
+  const int c0 = g.index(g.cell_at(s.x, s.y));
+  if (at(up, c0) <= 0) return false;  // not on u's path (or u's own cell)
+  const std::span<const int> ys = yield_to(x);
+  const auto on_any_path = [&](int c) {
+    for (int y : ys)
+      if (at(path(y), c) >= 0) return true;
+    return false;
+  };
+  // On a floor with obstacles the vehicles on the route are pushed on along it (a chain); on an open grid (the
+  // paper's torus) x alone drives the whole route, as before chains were added, so those runs stay as they were.
+  const bool chain = g.has_obstacles();
+  // Breadth-first over cells (N, S, E, W order: deterministic), at most kRefugeDepth deep. pusher[k]: the vehicle
+  // standing in cells[k] that moves on along the route (-1: a free cell).
+  std::vector<int> cells{c0}, parent{-1}, depth{0}, pusher{x};
+  int found = -1;
+  for (std::size_t k = 0; k < cells.size() && found < 0; ++k) {
+    if (depth[k] >= kRefugeDepth) continue;
+    const int c = cells[k];
+    for (Dir d : {Dir::N, Dir::S, Dir::E, Dir::W}) {
+      Cell nb;
+      if (!g.neighbor(g.cell(c), d, nb)) continue;
+      const int n = g.index(nb);
+      if (std::find(cells.begin(), cells.end(), n) != cells.end()) continue;
+      const int j = at(up, n);
+      if (j >= 0 && at(up, c) != j - 1) continue;  // onto u's path only one step further along it
+      const int o = w.hub.owner(n), q = w.hub.occupant(n);
+      const bool free = (o < 0 || o == x) && (q < 0 || q == x);
+      if (chain) {
+        if (!free && !(q >= 0 && pushable(w, q))) continue;  // held by a vehicle that cannot be pushed on now
+        if (static_cast<int>(cells.size()) >= kPushSearchCells) break;
+      } else if (!free && (j < 0 || o == u || q == u || rank_[o >= 0 ? o : q] >= 0)) {
+        continue;  // open grid: a held cell is passable only further along u's path (its vehicle is pushed on ahead)
+      }
+      cells.push_back(n);
+      parent.push_back(static_cast<int>(k));
+      depth.push_back(depth[k] + 1);
+      pusher.push_back(free ? -1 : q);
+      if (free && !on_any_path(n)) {
+        found = static_cast<int>(cells.size()) - 1;
+        break;
+      }
+    }
+  }
+  if (found < 0) return false;
+  std::vector<int> route;  // node indices from c0 (inclusive) to the refuge
+  for (int k = found; k >= 0; k = parent[k]) route.push_back(k);
+  std::reverse(route.begin(), route.end());
+  // Each vehicle on the route drives to the cell of the next one on it; the last one to the refuge. Front first.
+  std::size_t end = route.size() - 1;  // position of the cell the current vehicle drives to
+  for (std::size_t i = route.size() - 1; i-- > 0;) {
+    const int v = pusher[route[i]];
+    if (v < 0 || (!chain && v != x)) continue;
+    std::vector<int> leg;
+    for (std::size_t j = i + 1; j <= end; ++j) leg.push_back(cells[route[j]]);
+    out.push_back({v, route_trajectory(m, w, v, leg)});
+    end = i;
+  }
   return true;
 }
 
@@ -174,6 +225,13 @@ void StallPriority::find_yielders(const SimModel& m, const WorldState& w, std::v
         if (a_out < lo || a_in > hi || a_out < now) continue;
         if (std::none_of(out.begin(), out.end(), [x](const Yielder& y) { return y.vehicle == x; })) out.push_back({x, u});
       }
+    }
+    // The vehicle standing in the next cell of its path, even if its published stays do not meet it (it plans to
+    // leave before u comes, but may be waiting for a cell that is not freed, as in a cycle of four in a 2x2 square).
+    const std::span<const int> p = path(u);
+    const int x = p.size() > 1 && m.grid.has_obstacles() ? w.hub.occupant(p[1]) : -1;  // (open grids: as before)
+    if (x >= 0 && x != u && !(rank_[x] >= 0 && rank_[x] <= ru) && can_plan_now(w, x)) {
+      if (std::none_of(out.begin(), out.end(), [x](const Yielder& y) { return y.vehicle == x; })) out.push_back({x, u});
     }
   }
 }

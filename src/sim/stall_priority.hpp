@@ -5,7 +5,10 @@
 /// trajectory meets a priority vehicle's within kYieldWindow re-plans at once, with the priority vehicles as hard
 /// constraints (PlanRequest::yield_to), and so backs off or waits out of its way. A vehicle that cannot re-plan
 /// now (driving, turning) ends its trajectory at its next stop and re-plans there. All of it goes through the
-/// hub: plans are published, cells are reserved as always.
+/// hub: plans are published, cells are reserved as always. A vehicle at rest on a priority vehicle's path is pushed
+/// off it instead of re-planning (plan_push): it and the vehicles at rest between it and the nearest free cell off
+/// every priority path shift along one route, each into the next one's cell and the front one into that free cell
+/// (PIBT-like priority inheritance with back-off, as deep as kRefugeDepth cells).
 #include <span>
 #include <vector>
 
@@ -22,8 +25,11 @@ inline constexpr double kYieldWindow = 15.0;
 inline constexpr int kMaxYieldPlans = 8;
 /// At most this many vehicles are pushed off priority paths in one hub round.
 inline constexpr int kMaxPushes = 16;
-/// A vehicle pushed off a priority vehicle's path looks for a free cell off it at most this many cells away.
+/// A vehicle pushed off a priority vehicle's path looks for a free cell off it at most this many cells away (the
+/// route of the push, through the cells of the vehicles pushed on ahead of it).
 inline constexpr int kRefugeDepth = 12;
+/// A push's breadth-first search visits at most this many cells (bounds its cost on a crowded floor).
+inline constexpr int kPushSearchCells = 256;
 /// A pushed vehicle waits this long in its refuge before it plans again, s.
 inline constexpr double kRefugeWait = 2.0;
 
@@ -31,6 +37,12 @@ inline constexpr double kRefugeWait = 2.0;
 struct Yielder {
   int vehicle = -1;  ///< the vehicle that yields
   int to = -1;       ///< the priority vehicle whose trajectory it meets
+};
+
+/// One vehicle's part in a push: the trajectory (from now) that it adopts.
+struct Push {
+  int vehicle = -1;       ///< the vehicle moved
+  Trajectory trajectory;  ///< along the push's route to the next pushed vehicle's cell (or the refuge), then a wait
 };
 
 /// True if vehicle v can plan from where it stands now: active, with a target, at rest and not turning (idle,
@@ -48,12 +60,22 @@ class StallPriority {
   void record_paths(const SimModel& m, const WorldState& w);
   /// The cells recorded for priority vehicle u by record_paths (empty without priority).
   std::span<const int> path(int u) const;
-  /// A push (PIBT-like): vehicle x stands at rest on the recorded path of priority vehicle u. Fills `out` with
-  /// the trajectory (from now) that takes x by the fewest cells to a free cell on none of the paths of the
-  /// vehicles it yields to, moving along u's path only away from u, and through cells nobody else holds or
-  /// occupies except further along u's path (those vehicles are pushed on ahead of it), and waits there
-  /// kRefugeWait s. Returns false when x is not on u's path or no refuge is within kRefugeDepth.
-  bool plan_refuge(const SimModel& m, const WorldState& w, int x, int u, Trajectory& out) const;
+  /// A push (PIBT-like priority inheritance with back-off): vehicle x stands at rest on the recorded path of
+  /// priority vehicle u (not in u's own cell). Searches breadth-first (N, S, E, W; at most kRefugeDepth cells deep,
+  /// kPushSearchCells cells in all) for the nearest refuge: a cell nobody holds or occupies, on none of the paths of
+  /// the vehicles x yields to. The route may pass free cells and the cells of vehicles that can be pushed
+  /// (pushable), never a priority vehicle's cell. Every vehicle on the route, x first, moves along it into the cell
+  /// of the next one on it, the last one into the refuge, and waits there kRefugeWait s; so the cells held stay
+  /// held, x's cell is freed and the refuge is taken. Fills `out` front first (the vehicle entering the refuge
+  /// first, x last). Returns false (out empty) when x is not on u's path or no refuge is in reach.
+  bool plan_push(const SimModel& m, const WorldState& w, int x, int u, std::vector<Push>& out) const;
+  /// True if vehicle q may be pushed now: active, at rest and able to plan (can_plan_now), without priority, the
+  /// only vehicle in and holding its cell, and not still carrying out an earlier push (pushing).
+  bool pushable(const WorldState& w, int q) const;
+  /// Records that vehicle v has just adopted its part of a push (call after adopt_plan).
+  void note_push(const WorldState& w, int v);
+  /// True while vehicle v carries out the push it adopted last: it has not planned since and is not idle.
+  bool pushing(const WorldState& w, int v) const;
   /// The priority vehicles, highest first.
   std::span<const int> order() const { return order_; }
   /// Rank of v in order() (0 = highest), or -1 without priority.
@@ -62,13 +84,15 @@ class StallPriority {
   std::span<const int> yield_to(int v) const;
   /// Vehicles (other than the priority vehicles ranked at or above the one met) whose published stays meet a
   /// priority vehicle's published trajectory within kYieldWindow, in rank order of the vehicle met, then in
-  /// order along its trajectory; each listed once.
+  /// order along its trajectory, and then those standing at rest (can_plan_now) in a cell of its recorded path
+  /// whose published stays do not show it (e.g. one waiting for a cell that will not be freed); each listed once.
   void find_yielders(const SimModel& m, const WorldState& w, std::vector<Yielder>& out) const;
 
  private:
   std::vector<int> order_;
   std::vector<std::vector<int>> paths_;  // per rank: recorded path cells
   std::vector<int> rank_;  // per vehicle, -1 without priority
+  std::vector<long> push_plans_;  // per vehicle: its plan count right after it adopted its last push (-1: none)
 };
 
 }  // namespace hw

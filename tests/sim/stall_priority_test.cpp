@@ -1,5 +1,6 @@
 // Stall priority: the order of the priority vehicles, the push of a vehicle off a priority vehicle's path into a
-// refuge, and a kiva gridlock that stays open without the mechanism and clears with it.
+// refuge (with the vehicles ahead of it on the push's route), the vehicle standing in a priority vehicle's next cell,
+// and a kiva gridlock that stays open without the mechanism and clears with it.
 #include "src/sim/stall_priority.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 
 #include "planning/planner_factory.hpp"
 #include "src/core/scenario.hpp"
+#include "src/sim/executive.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
 namespace hw {
@@ -124,16 +126,92 @@ TEST(StallPriority, APushRunsAheadAlongThePathAndStepsAsideIntoTheFreeCell) {
   EXPECT_EQ(ys[0].vehicle, 1);
   EXPECT_EQ(ys[0].to, 0);
   EXPECT_EQ(ys[1].vehicle, 2);
-  // Vehicle 2 ([3,1]) runs on to [4,1] and turns into the pocket [4,2]: never back toward vehicle 0.
-  Trajectory tr;
-  ASSERT_TRUE(p.plan_refuge(f.m, f.w, 2, 0, tr));
-  EXPECT_EQ(f.cells_of(tr), (std::vector<Cell>{{3, 1}, {4, 1}, {4, 2}}));
-  EXPECT_EQ(tr.steps.back().d, Decision::Wait);
-  // Vehicle 1 ([2,1]) must pass through vehicle 2's cell (pushed on ahead of it) to reach the same pocket.
-  ASSERT_TRUE(p.plan_refuge(f.m, f.w, 1, 0, tr));
-  EXPECT_EQ(f.cells_of(tr), (std::vector<Cell>{{2, 1}, {3, 1}, {4, 1}, {4, 2}}));
+  // Vehicle 2 ([3,1]) runs on to [4,1] and turns into the side cell [4,2]: never back toward vehicle 0.
+  std::vector<Push> chain;
+  ASSERT_TRUE(p.plan_push(f.m, f.w, 2, 0, chain));
+  ASSERT_EQ(chain.size(), 1u);
+  EXPECT_EQ(chain[0].vehicle, 2);
+  EXPECT_EQ(f.cells_of(chain[0].trajectory), (std::vector<Cell>{{3, 1}, {4, 1}, {4, 2}}));
+  EXPECT_EQ(chain[0].trajectory.steps.back().d, Decision::Wait);
+  // Vehicle 1 ([2,1]): vehicle 2 ahead of it on the route is pushed on into [4,2], and 1 takes 2's cell [3,1].
+  ASSERT_TRUE(p.plan_push(f.m, f.w, 1, 0, chain));
+  ASSERT_EQ(chain.size(), 2u);
+  EXPECT_EQ(chain[0].vehicle, 2);  // front first
+  EXPECT_EQ(f.cells_of(chain[0].trajectory), (std::vector<Cell>{{3, 1}, {4, 1}, {4, 2}}));
+  EXPECT_EQ(chain[1].vehicle, 1);
+  EXPECT_EQ(f.cells_of(chain[1].trajectory), (std::vector<Cell>{{2, 1}, {3, 1}}));
   // The priority vehicle itself, or a vehicle off its path, is not pushed.
-  EXPECT_FALSE(p.plan_refuge(f.m, f.w, 0, 0, tr));
+  EXPECT_FALSE(p.plan_push(f.m, f.w, 0, 0, chain));
+  EXPECT_TRUE(chain.empty());
+}
+
+TEST(StallPriority, APushMovesTheVehicleInTheSideCellOnIntoTheFreeCellBehindIt) {
+  // A 7 x 7 floor: the corridor is row 1; the side pocket [4,2]-[4,3] is a dead end. Vehicle 0 (priority) drives
+  // east along the corridor through vehicle 1 at [4,1]; vehicle 2 stands in [4,2], off the path, and [4,3] is free.
+  std::string obstacles;
+  for (int j = 0; j < 7; ++j)
+    for (int i = 0; i < 7; ++i)
+      if (j != 1 && !(i == 4 && (j == 2 || j == 3)))
+        obstacles += (obstacles.empty() ? "[" : ", [") + std::to_string(i) + ", " + std::to_string(j) + "]";
+  const std::string yaml = "grid: {size: 7, wrap: false, obstacles: [" + obstacles + R"(]}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [0, 1], heading: H, targets: [[6, 1]]}
+    - {start: [4, 1], heading: H, targets: [[0, 1]]}
+    - {start: [4, 2], heading: H, targets: [[0, 1]]}
+planner: {name: aha}
+duration: 10
+)";
+  Fixture f(yaml.c_str());
+  f.w.vehicles[0].last_progress = -20.0;
+  f.w.states[2].theta = orient_angle(Orient::V);  // vehicle 2 faces along the pocket: its push starts with the move
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  f.publish(0, {Decision::E, Decision::E, Decision::E, Decision::E, Decision::E, Decision::E});
+  p.record_paths(f.m, f.w);
+  // Vehicle 1 can leave the path only into [4,2]; vehicle 2 there moves on into [4,3], and 1 takes [4,2].
+  std::vector<Push> chain;
+  ASSERT_TRUE(p.plan_push(f.m, f.w, 1, 0, chain));
+  ASSERT_EQ(chain.size(), 2u);
+  EXPECT_EQ(chain[0].vehicle, 2);
+  EXPECT_EQ(f.cells_of(chain[0].trajectory), (std::vector<Cell>{{4, 2}, {4, 3}}));
+  EXPECT_EQ(chain[1].vehicle, 1);
+  EXPECT_EQ(f.cells_of(chain[1].trajectory), (std::vector<Cell>{{4, 1}, {4, 2}}));
+  // Once vehicle 2 carries out its push it is not pushed again (nor part of another push) until it has planned.
+  EXPECT_TRUE(p.pushable(f.w, 2));
+  adopt_plan(f.m, f.w, 2, {chain[0].trajectory, true, 0}, {{4, 2}, Orient::V});
+  p.note_push(f.w, 2);
+  ASSERT_TRUE(can_plan_now(f.w, 2));  // at rest at the start of its move
+  EXPECT_TRUE(p.pushing(f.w, 2));
+  EXPECT_FALSE(p.pushable(f.w, 2));
+  EXPECT_FALSE(p.plan_push(f.m, f.w, 1, 0, chain));  // [4,2] is held by a vehicle that cannot be pushed on now
+  ++f.w.vehicles[2].plans;                           // it has planned again since
+  EXPECT_FALSE(p.pushing(f.w, 2));
+}
+
+TEST(StallPriority, TheVehicleInThePriorityVehiclesNextCellYieldsEvenIfItsPlanLeavesInTime) {
+  // Vehicle 0 (priority, [0,1]) waits 5 s, then drives east; vehicle 1 stands in [1,1], the next cell of 0's path,
+  // and has published that it drives on east at once (so its stays never meet 0's): it still must yield, as it
+  // may be waiting for a cell that is not freed.
+  Fixture f(kCorridor);
+  f.w.vehicles[0].last_progress = -20.0;
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  f.w.hub.publish(0, make_trajectory(f.grid, {{0, 1}, Orient::H}, 0.0, {Decision::Wait, Decision::E, Decision::E},
+                                     {5.0}, f.sc.limits));
+  f.w.hub.publish(1, make_trajectory(f.grid, {{2, 1}, Orient::H}, 0.0, {Decision::E, Decision::E}, {}, f.sc.limits));
+  // Vehicle 1 is placed in [1,1] (the fixture put it at [2,1]); vehicle 2 stays at [3,1] with nothing published.
+  f.w.states[1].x = cell_centre(1);
+  f.w.hub.set_occupants(std::vector<int>{f.grid.index({0, 1}), f.grid.index({1, 1}), f.grid.index({3, 1})});
+  p.record_paths(f.m, f.w);
+  ASSERT_GE(p.path(0).size(), 2u);
+  ASSERT_EQ(p.path(0)[1], f.grid.index({1, 1}));
+  std::vector<Yielder> ys;
+  p.find_yielders(f.m, f.w, ys);
+  ASSERT_EQ(ys.size(), 1u);
+  EXPECT_EQ(ys[0].vehicle, 1);
+  EXPECT_EQ(ys[0].to, 0);
 }
 
 TEST(StallPriority, NoPushWhenTheOnlyWayOutIsBackTowardThePriorityVehicle) {
@@ -155,8 +233,8 @@ duration: 10
   p.update(f.m, f.w, 10.0);
   f.publish(0, {Decision::W, Decision::W, Decision::W, Decision::W, Decision::W, Decision::W});
   p.record_paths(f.m, f.w);
-  Trajectory tr;
-  EXPECT_FALSE(p.plan_refuge(f.m, f.w, 1, 0, tr));
+  std::vector<Push> chain;
+  EXPECT_FALSE(p.plan_push(f.m, f.w, 1, 0, chain));
 }
 
 }  // namespace hw

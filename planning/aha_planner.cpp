@@ -26,15 +26,16 @@ inline double encounter_price(const AhaParams& p, Decision d, Decision d_in, Dec
                                       : p.delta_0;
 }
 
-/// Sum over the other vehicles of their worst encounter price, as in aha_encounter_cost, over the stays [b, e).
+/// Sum over the other vehicles of their worst encounter price, as in aha_encounter_cost, over the stays [b, e);
+/// `row` holds the prices for this (d, d_in) by the other's decision (the same values encounter_price gives).
 template <class It>
-double encounter_sum(const AhaParams& p, It b, It e, Decision d, Decision d_in, double lo, double hi) {
+double encounter_sum(const double* row, It b, It e, double lo, double hi) {
   int last = -1;  // stays of one vehicle in a cell are consecutive: count each vehicle once (its worst)
   double worst = 0.0;
   double sum = 0.0;
   for (; b != e; ++b) {
     if (b->a_out < lo || b->a_in > hi) continue;
-    const double c = encounter_price(p, d, d_in, b->d);
+    const double c = row[static_cast<int>(b->d)];
     if (b->vehicle != last) {
       sum += worst;
       worst = 0.0;
@@ -48,6 +49,7 @@ double encounter_sum(const AhaParams& p, It b, It e, Decision d, Decision d_in, 
 struct Encounters {
   const Hub& hub;
   const AhaParams& p;
+  const double* prices;  // AhaPlanner::prices_
   int self;
   double now;
   double scale;
@@ -83,13 +85,16 @@ struct Encounters {
     }
     return {sc.stays.data() + sc.first[cell], sc.count[cell]};
   }
+  const double* row(Decision d, Decision d_in) const {
+    return prices + (static_cast<int>(d) * kNumDecisions + static_cast<int>(d_in)) * kNumDecisions;
+  }
   // The layer (from, t_from, d): this vehicle stays in `from` until t_next, as a published trajectory would.
   double penalty(const StepQuery& q) const {
     double c = congestion_cost(hub, q.to, q.d);
     if (lanes && !lanes->allows(q.from, q.d)) c += p.lane_cost;  // a move against the lane (Rot and Wait never are)
     if (scale > 0.0 && q.t_from <= p.horizon) {
       const auto st = near(q.from);
-      c += scale * encounter_sum(p, st.begin(), st.end(), q.d, q.d_in, (now + q.t_from) - p.time_tol,
+      c += scale * encounter_sum(row(q.d, q.d_in), st.begin(), st.end(), (now + q.t_from) - p.time_tol,
                                  (now + q.t_next) + p.time_tol);
     }
     return c;
@@ -107,7 +112,7 @@ struct Encounters {
     }
     if (scale <= 0.0) return c;
     const auto st = near(cell);
-    return c + scale * encounter_sum(p, st.begin(), st.end(), Decision::Wait, d_in, (now + t) - p.time_tol,
+    return c + scale * encounter_sum(row(Decision::Wait, d_in), st.begin(), st.end(), (now + t) - p.time_tol,
                                      (now + t + p.final_hold) + p.time_tol);
   }
 };
@@ -141,6 +146,18 @@ double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell
   return sum + worst;
 }
 
+AhaPlanner::AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule)
+    : p_(p), lane_rule_(p.lane_cost > 0.0 ? lane_rule : std::nullopt) {
+  for (int d = 0; d < kNumDecisions; ++d) {
+    for (int d_in = 0; d_in < kNumDecisions; ++d_in) {
+      for (int theirs = 0; theirs < kNumDecisions; ++theirs) {
+        prices_[(d * kNumDecisions + d_in) * kNumDecisions + theirs] = encounter_price(
+            p_, static_cast<Decision>(d), static_cast<Decision>(d_in), static_cast<Decision>(theirs));
+      }
+    }
+  }
+}
+
 PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   SearchSpec spec;
   spec.start = req.start;
@@ -171,7 +188,7 @@ PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   // Stall priority: a vehicle with priority ignores the encounters with the others (they yield to it); the vehicles
   // it yields to are hard constraints within the horizon.
   const double scale = req.priority ? 0.0 : req.cost_scale;
-  Encounters pol{hub, p_, req.vehicle, req.now, scale, &scratch_, req.yield_to, &req.limits,
+  Encounters pol{hub, p_, prices_.data(), req.vehicle, req.now, scale, &scratch_, req.yield_to, &req.limits,
                  YieldTest{p_.horizon, p_.time_tol, p_.final_hold, hub.grid().index(req.start.cell)}};
   if (lane_rule_ && !req.priority) pol.lanes = &lanes_.get(hub.grid(), *lane_rule_);  // priority: shortest way
   engine_.search(hub.grid(), req.limits, spec, pol, result_);

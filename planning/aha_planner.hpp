@@ -1,6 +1,7 @@
 #pragma once
 /// \file The Adaptive Highways Algorithm (paper Eq. 6): a time-augmented A* that prices predicted encounters
 /// with the other vehicles' published trajectories by type, using the hub's per-cell space-time index.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -30,8 +31,7 @@ class AhaPlanner final : public Planner {
  public:
   /// An AHA planner with the given parameters; with lane_cost > 0, `lane_rule` names the lanes priced (built from
   /// the hub's grid at the first plan).
-  explicit AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule = std::nullopt)
-      : p_(p), lane_rule_(p.lane_cost > 0.0 ? lane_rule : std::nullopt) {}
+  explicit AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule = std::nullopt);
   /// "aha".
   std::string_view name() const override { return "aha"; }
   /// Fastest path with encounter costs, waits allowed within the horizon.
@@ -57,6 +57,8 @@ class AhaPlanner final : public Planner {
 
  private:
   AhaParams p_;
+  // Encounter price (s) by (own decision, own incoming decision, theirs): prices_[(d * 6 + d_in) * 6 + theirs].
+  std::array<double, kNumDecisions * kNumDecisions * kNumDecisions> prices_{};
   std::optional<LaneRule> lane_rule_;  // lanes priced by lane_cost, none when it is 0
   LaneCache lanes_;
   SearchEngine engine_;

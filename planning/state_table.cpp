@@ -4,32 +4,40 @@
 
 namespace hw {
 
-StateTable::StateTable() : small_(kInitialSlots) { clear(); }
+StateTable::StateTable() : small_(kInitialSlots) {
+  states_.reserve(kInitialSlots / 2);
+  used_.reserve(kInitialSlots / 2);
+  clear();
+}
 
 void StateTable::clear() {
-  if (++gen_ == 0) {  // wrapped: slots of 2^32 searches ago would look current
-    for (Slot& s : small_) s.gen = 0;
-    gen_ = 1;
+  if (slots_ == small_.data()) {
+    for (std::uint32_t k : used_) small_[k].index = -1;
   }
+  used_.clear();
+  states_.clear();
   slots_ = small_.data();
   mask_ = small_.size() - 1;
   shift_ = 32 - std::countr_zero(small_.size());
-  size_ = 0;
 }
 
 void StateTable::grow() {
   const std::size_t n = 2 * (mask_ + 1);
-  std::vector<Slot> next(n);  // every gen 0: empty for any generation >= 1
+  std::vector<Slot> next(n);  // every slot empty
   const std::size_t old_mask = mask_;
   Slot* const old = slots_;
   mask_ = n - 1;
   shift_ = 32 - std::countr_zero(n);
   for (std::size_t k = 0; k <= old_mask; ++k) {
-    if (old[k].gen != gen_) continue;
+    if (old[k].index < 0) continue;
     std::size_t j = home(old[k].key);
-    while (next[j].gen == gen_) j = (j + 1) & mask_;
+    while (next[j].index >= 0) j = (j + 1) & mask_;
     next[j] = old[k];
   }
+  if (old == small_.data()) {  // leave small_ empty for the next search
+    for (std::uint32_t k : used_) small_[k].index = -1;
+  }
+  used_.clear();  // slots of big_ are never emptied one by one: big_ is rebuilt at the next growth
   big_.swap(next);  // `next` now holds the old big_ (or nothing) and is freed; small_ is left as it was
   slots_ = big_.data();
 }

@@ -1,8 +1,9 @@
 #pragma once
 /// \file The states one A* search has reached, in a small open-addressing hash table keyed by the dense state id.
-/// A time-augmented search touches a few thousand of the millions of (cell, R, motion, time bucket) states: a dense
-/// array over all of them (3.4 M records, 81 MB on 160x160) misses the cache on nearly every touch, while this table
-/// starts at 8192 slots (256 KB) for every search and only grows for the rare large one.
+/// A time-augmented search touches a few hundred to a few thousand of the millions of (cell, R, motion, time
+/// bucket) states: a dense array over all of them (3.4 M records, 81 MB on 160x160) misses the cache on nearly
+/// every touch, while this table starts at 8192 slots of 8 bytes (64 KB) for every search and only grows for the
+/// rare large one.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,7 +19,9 @@ struct SearchState {
   bool closed = false;    ///< expanded already
 };
 
-/// Dense state id -> SearchState for one search at a time (clear() forgets all of them in O(1)).
+/// Dense state id -> SearchState for one search at a time. The states live back to back in the order they were
+/// reached; an open-addressing table of 8-byte slots (64 KB at the start of every search: it stays in cache)
+/// maps ids to them, and clear() empties just the slots the last search used.
 class StateTable {
  public:
   /// Slots every search starts with (a power of two).
@@ -26,44 +29,43 @@ class StateTable {
 
   /// An empty table of kInitialSlots slots.
   StateTable();
-  /// Forgets every state (in O(1): a new generation) and goes back to the initial slots.
+  /// Forgets every state (in O(states of the last search)) and goes back to the initial slots.
   void clear();
   /// The state stored for `id` since the last clear(), or nullptr.
   SearchState* find(int id) {
     for (std::size_t k = home(id);; k = (k + 1) & mask_) {
-      Slot& s = slots_[k];
-      if (s.gen != gen_) return nullptr;
-      if (s.key == id) return &s.state;
+      const Slot s = slots_[k];
+      if (s.index < 0) return nullptr;
+      if (s.key == id) return &states_[static_cast<std::size_t>(s.index)];
     }
   }
-  /// The state stored for `id`, or a new one (default values, `fresh` set) when there is none. Grows the table
-  /// first when it is half full, so every pointer handed out before is invalid after this call.
+  /// The state stored for `id`, or a new one (default values, `fresh` set) when there is none. Every pointer
+  /// handed out before may be invalid after this call (the states' storage and the slots may grow).
   SearchState& find_or_add(int id, bool& fresh) {
-    if (2 * (size_ + 1) > mask_ + 1) grow();
+    if (2 * (states_.size() + 1) > mask_ + 1) grow();
     for (std::size_t k = home(id);; k = (k + 1) & mask_) {
       Slot& s = slots_[k];
-      if (s.gen != gen_) {
-        s = Slot{SearchState{}, id, gen_};
-        ++size_;
+      if (s.index < 0) {
+        s = Slot{id, static_cast<int>(states_.size())};
+        used_.push_back(static_cast<std::uint32_t>(k));
         fresh = true;
-        return s.state;
+        return states_.emplace_back();
       }
       if (s.key == id) {
         fresh = false;
-        return s.state;
+        return states_[static_cast<std::size_t>(s.index)];
       }
     }
   }
   /// States stored since the last clear().
-  std::size_t size() const { return size_; }
+  std::size_t size() const { return states_.size(); }
   /// Slots in use by this search (a power of two; at least twice size()).
   std::size_t slots() const { return mask_ + 1; }
 
  private:
   struct Slot {
-    SearchState state;
-    int key = 0;            // dense state id
-    std::uint32_t gen = 0;  // generation that stored it (0: never; a slot of another generation is empty)
+    int key = 0;     // dense state id
+    int index = -1;  // position in states_ (-1: empty)
   };
   std::size_t home(int id) const {
     // Fibonacci hashing: the top bits of id * 2^32 / phi spread consecutive ids over the whole table.
@@ -71,13 +73,13 @@ class StateTable {
   }
   void grow();
 
-  std::vector<Slot> small_;  // the initial slots, kept from search to search (they stay in cache)
-  std::vector<Slot> big_;    // a search that outgrew small_ moves here (rebuilt at each growth)
-  Slot* slots_ = nullptr;    // small_ or big_
-  std::size_t mask_ = 0;     // slots - 1
-  int shift_ = 32;           // 32 - log2(slots)
-  std::size_t size_ = 0;
-  std::uint32_t gen_ = 1;
+  std::vector<Slot> small_;             // the initial slots, kept from search to search (they stay in cache)
+  std::vector<Slot> big_;               // a search that outgrew small_ moves here (rebuilt at each growth)
+  Slot* slots_ = nullptr;               // small_ or big_
+  std::size_t mask_ = 0;                // slots - 1
+  int shift_ = 32;                      // 32 - log2(slots)
+  std::vector<SearchState> states_;     // the states of this search, in the order they were reached
+  std::vector<std::uint32_t> used_;     // slots of small_ filled by this search (emptied again by clear())
 };
 
 }  // namespace hw

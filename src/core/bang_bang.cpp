@@ -18,8 +18,9 @@ struct Segment {
   double duration;
 };
 
-/// Current bang-bang segment for a normalised state (target ahead: e >= 0).
-Segment segment_forward(double e, double v, Axis1D a) {
+/// Current bang-bang segment for a normalised state (target ahead: e >= 0). Inlined: it runs for every vehicle
+/// and physics step.
+[[gnu::always_inline]] inline Segment segment_forward(double e, double v, Axis1D a) {
   if (v < -kEps) return {a.u_max, -v / a.u_max};  // moving away: brake to rest first
   v = std::max(v, 0.0);
   const double b = braking_distance(v, a);
@@ -38,7 +39,7 @@ Segment segment_forward(double e, double v, Axis1D a) {
   return {0.0, (e - b) / std::max(v, kEps)};  // coast at v_max until the switching curve
 }
 
-Segment segment(Phase1D s, Axis1D a) {
+[[gnu::always_inline]] inline Segment segment(Phase1D s, Axis1D a) {
   if (s.e >= 0.0) return segment_forward(s.e, s.v, a);
   Segment g = segment_forward(-s.e, -s.v, a);
   return {-g.u, g.duration};

@@ -48,6 +48,14 @@ constexpr Dir opposite(Dir d) {
 /// True for E and W (travel along x).
 constexpr bool is_horizontal(Dir d) { return d == Dir::E || d == Dir::W; }
 
+/// Wraps an integer coordinate into [0, n); cheap for the usual case of at most one period off.
+inline int wrap_int(int v, int n) {
+  if (v >= 0 && v < n) return v;
+  if (v < 0 && v >= -n) return v + n;
+  if (v >= n && v < 2 * n) return v - n;
+  return ((v % n) + n) % n;
+}
+
 /// Immutable L x L grid (or W x H when bounded); cell (i, j) has centre (i + 1/2, j + 1/2).
 class Grid {
  public:
@@ -108,5 +116,61 @@ class Grid {
   int free_cells_ = 1;
   std::uint64_t id_ = 0;
 };
+
+// The geometry called per vehicle and physics step is defined here, inline (it was 8 % of an ideal run's
+// instructions as out-of-line calls).
+
+inline Cell Grid::offset(Cell c, int di, int dj) const {
+  Cell n{c.i + di, c.j + dj};
+  if (wrap_) {
+    n.i = wrap_int(n.i, size_);
+    n.j = wrap_int(n.j, size_);
+  }
+  return n;
+}
+
+inline double Grid::delta(double a, double b) const {
+  double d = b - a;
+  if (wrap_) {
+    const double l = size_;
+    // Same result as fmod-then-fold, without the fmod for differences of less than one period.
+    if (d > l || d < -l) d = std::fmod(d, l);
+    if (d > 0.5 * l) d -= l;
+    if (d < -0.5 * l) d += l;
+  }
+  return d;
+}
+
+inline double Grid::ahead(double pos, double target, int sign) const {
+  double d = sign * (target - pos);
+  if (wrap_) {
+    const double l = size_;
+    d += 0.5;
+    if (d >= l || d <= -l) d = std::fmod(d, l);
+    if (d < 0) d += l;
+    d -= 0.5;
+  }
+  return d;
+}
+
+inline double Grid::wrap_coord(double x) const {
+  if (!wrap_) return x;
+  const double l = size_;
+  if (x >= 0.0 && x < l) return x;
+  double r = (x >= l || x <= -l) ? std::fmod(x, l) : x;
+  if (r < 0) r += l;
+  if (r >= l) r -= l;
+  return r;
+}
+
+inline Cell Grid::cell_at(double x, double y) const {
+  int i = floor_int(wrap_coord(x));
+  int j = floor_int(wrap_coord(y));
+  if (wrap_) {
+    i = wrap_int(i, size_);
+    j = wrap_int(j, size_);
+  }
+  return {i, j};
+}
 
 }  // namespace hw

@@ -19,10 +19,10 @@ python3 scenarios/paper/c6_table.py "$OUT/c6/results.csv" > "$OUT/c6/c6_table.md
 # to 160x160), grids 20..120 in one process and 160 in a second one beside it.
 "${BENCH[@]}" --series-grids 20,40,60,80,100,120 --series-duration 600 --series-warmup 300 --out "$OUT/c8_grid"
 "${BENCH[@]}" --series-grids 160 --series-duration 600 --series-warmup 300 --out "$OUT/c8_grid160"
-# 200x200 in a third process (session 5, same frozen binary of main 7e04b33); 5000 on 100x100 was started
-# but stopped at the cut-off (not run):
+# 200x200 in a third process (session 5, same frozen binary of main 7e04b33); 5000 on 100x100 in session 6
+# (frozen binary of main 813de12, torus plans identical; 2198 s wall, 529 s CPU):
 "${BENCH[@]}" --series-grids 200 --series-duration 650 --series-warmup 350 --out "$OUT/c8_grid200"
-#   "${BENCH[@]}" --series-grids '' --series-vehicles 5000 --series-vehicles-grid 100 --series-duration 500 \
-#     --series-warmup 200 --out "$OUT/c8_fleet5000"
+"${BENCH[@]}" --series-grids '' --series-vehicles 5000 --series-vehicles-grid 100 --series-duration 500 \
+  --series-warmup 200 --out "$OUT/c8_fleet5000"
 # One fit per series over every piece that was run (points, exponent with its 95 % interval, log-log plot):
 python3 scenarios/paper/c8_fit.py "$OUT/c8" "$OUT"/c8_grid*/bench_series.csv "$OUT"/c8_fleet*/bench_series.csv

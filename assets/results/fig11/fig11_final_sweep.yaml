@@ -4,7 +4,7 @@ by: {vehicles: tuned_by_density.yaml}
 set: {planner: {congestion: {enabled: false}}, dynamics: ideal, duration: 200}
 sweep:
   planner: [myopic,rba,fha,aha]
-  vehicles: [40,80,120,160]
+  vehicles: [40,80,120,160,200]
   seed: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
 plot:
   x: vehicles

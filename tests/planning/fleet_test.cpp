@@ -13,12 +13,13 @@
 namespace hw {
 namespace {
 
-// One planner on scenarios/paper/fig11_base.yaml: the same 20x20 torus with 100 vehicles for 200 s, every planner
-// with its Table 1 values (its per-planner block; CA off), ideal dynamics.
-RunSummary run_tuned_fleet(const std::string& planner, int seed) {
-  const std::vector<Override> o = {{"planner.name", planner}, {"seed", std::to_string(seed)}, {"dynamics", "ideal"}};
-  const Scenario sc =
-      load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/paper/fig11_base.yaml", planner_catalog(), o);
+// One planner on a 20x20 torus with 100 vehicles for 200 s, ideal dynamics: `scenario` is scenarios/default.yaml
+// (AHA hand-tuned, the others at their defaults) or scenarios/paper/fig11_base.yaml (every planner with its Table 1
+// values, its per-planner block; CA off).
+RunSummary run_fleet(const std::string& scenario, const std::string& planner, int seed, bool congestion = false) {
+  std::vector<Override> o = {{"planner.name", planner}, {"seed", std::to_string(seed)}, {"dynamics", "ideal"}};
+  if (congestion) o.push_back({"planner.congestion.enabled", "true"});
+  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/" + scenario, planner_catalog(), o);
   EXPECT_EQ(sc.grid_size, 20);
   EXPECT_EQ(sc.vehicle_count, 100);
   EXPECT_DOUBLE_EQ(sc.duration, 200.0);
@@ -27,16 +28,8 @@ RunSummary run_tuned_fleet(const std::string& planner, int seed) {
   return sim->summary();
 }
 
-RunSummary run_fleet(const std::string& planner, int seed, bool congestion) {
-  std::vector<Override> o = {{"planner.name", planner}, {"seed", std::to_string(seed)}, {"dynamics", "ideal"}};
-  if (congestion) o.push_back({"planner.congestion.enabled", "true"});
-  const Scenario sc = load_scenario(std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/default.yaml", planner_catalog(), o);
-  EXPECT_EQ(sc.grid_size, 20);
-  EXPECT_EQ(sc.vehicle_count, 100);
-  EXPECT_DOUBLE_EQ(sc.duration, 200.0);
-  auto sim = make_simulator(sc);
-  sim->run_until(sc.duration);
-  return sim->summary();
+RunSummary run_tuned_fleet(const std::string& planner, int seed) {
+  return run_fleet("paper/fig11_base.yaml", planner, seed);
 }
 
 class FleetSeeds : public ::testing::TestWithParam<int> {};
@@ -60,14 +53,14 @@ TEST_P(TunedFleetSeeds, TunedAhaIsFasterThanTunedFhaRbaAndMyopic) {
 }
 
 TEST_P(FleetSeeds, FhaHasNoSafetyViolations) {
-  const RunSummary s = run_fleet("fha", GetParam(), false);
+  const RunSummary s = run_fleet("default.yaml", "fha", GetParam());
   EXPECT_EQ(s.safety.total(), 0);
   EXPECT_GT(s.missions_completed, 0);
 }
 
 TEST_P(FleetSeeds, EveryPlannerWithCongestionAvoidanceHasNoSafetyViolations) {
   for (const char* p : {"astar", "myopic", "rba", "fha", "aha"}) {
-    const RunSummary s = run_fleet(p, GetParam(), true);
+    const RunSummary s = run_fleet("default.yaml", p, GetParam(), true);
     EXPECT_EQ(s.safety.total(), 0) << p;
     EXPECT_GT(s.missions_completed, 0) << p;
   }

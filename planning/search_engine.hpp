@@ -58,7 +58,8 @@ double grid_heuristic(const Grid& grid, const Limits& lim, DiscreteState s, Cell
 
 /// Reusable A* search. A cost policy `P` supplies, per candidate step:
 ///   bool admit(int from, int to, Decision d) const;   // false prunes the step (one-way lanes)
-///   double penalty(const StepQuery& q) const;         // extra cost >= 0, s
+///   double penalty(const StepQuery& q) const;         // extra cost >= 0, s (the engine relies on >= 0: it skips
+///                                                     // pricing a step that cannot improve on a state)
 /// and optionally
 ///   double final_stay(int cell, Decision d_in, double t) const;  // extra cost of resting in the goal from t, s
 class SearchEngine {
@@ -159,10 +160,16 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   int found = -1;
   long expanded = 0;
 
-  auto relax = [&](int nid, double g, double t, int parent, Decision d, int cell, int r, int m) {
-    bool is_new = false;
+  // A step is looked up before its penalty is priced: the penalty is >= 0, so a closed state, or one already
+  // reached at a cost no higher than the step's cost without the penalty (`g_lb`), is left as it is without
+  // pricing (floating-point addition of a value >= 0 never decreases a sum). `open` returns null for those.
+  auto open = [&](int nid, double g_lb, bool& is_new) -> SearchState* {
     SearchState& n = table_.find_or_add(nid, is_new);
-    if (n.closed) return;
+    if (n.closed || (!is_new && g_lb >= n.g)) return nullptr;
+    return &n;
+  };
+  auto relax = [&](SearchState& n, bool is_new, int nid, double g, double t, int parent, Decision d, int cell, int r,
+                   int m) {
     if (!is_new && g >= n.g) return;
     n = {g, static_cast<float>(t), parent, static_cast<std::uint8_t>(d), false};
     heap_.push_back({g + heuristic(cell, r, m), g, nid});
@@ -202,28 +209,38 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
       double dt = t_move_;
       if (timed_) dt += m == nm ? 0.0 : (m == 0 ? acc_ : 2.0 * acc_);
       const double tn = t + dt;
+      // Arriving at the goal includes the final deceleration to rest (timed search).
+      const double stop_at_goal = to == goal_cell ? acc_ : 0.0;
+      const int nid = make_id(to, r, timed_ ? nm : 0, bucket_of(tn));
+      bool is_new = false;
+      SearchState* const n = open(nid, cur.g + dt, is_new);
+      if (!n) continue;
       double pen = policy.penalty(StepQuery{cell, to, d, tn, tn + t_move_, d_in, t, tn});
       if constexpr (requires { policy.final_stay(to, d, tn); }) {
         if (to == goal_cell) pen += policy.final_stay(to, d, tn);
       }
-      // Arriving at the goal includes the final deceleration to rest (timed search).
-      const double stop_at_goal = to == goal_cell ? acc_ : 0.0;
-      relax(make_id(to, r, timed_ ? nm : 0, bucket_of(tn)), cur.g + dt + pen + stop_at_goal, tn + stop_at_goal, cur.id,
-            d, to, r, timed_ ? nm : 0);
+      relax(*n, is_new, nid, cur.g + dt + pen + stop_at_goal, tn + stop_at_goal, cur.id, d, to, r, timed_ ? nm : 0);
     }
     // Turn in place (never two turns in a row: that is a slow wait).
     if (d_in != Decision::Rot) {
       const double tn = t + stop + t_turn_;
-      const double pen = policy.penalty(StepQuery{cell, cell, Decision::Rot, t + stop, tn, d_in, t, tn});
       const int nr = 1 - r;
-      relax(make_id(cell, nr, 0, bucket_of(tn)), cur.g + stop + t_turn_ + pen, tn, cur.id, Decision::Rot, cell, nr, 0);
+      const int nid = make_id(cell, nr, 0, bucket_of(tn));
+      bool is_new = false;
+      if (SearchState* const n = open(nid, cur.g + stop + t_turn_, is_new)) {
+        const double pen = policy.penalty(StepQuery{cell, cell, Decision::Rot, t + stop, tn, d_in, t, tn});
+        relax(*n, is_new, nid, cur.g + stop + t_turn_ + pen, tn, cur.id, Decision::Rot, cell, nr, 0);
+      }
     }
     // Wait (timed search only, within the horizon).
     if (timed_ && t < spec.horizon) {
       const double tn = t + stop + spec.wait_step;
-      const double pen = policy.penalty(StepQuery{cell, cell, Decision::Wait, t + stop, tn, d_in, t, tn});
-      relax(make_id(cell, r, 0, bucket_of(tn)), cur.g + stop + spec.wait_step + pen, tn, cur.id, Decision::Wait, cell,
-            r, 0);
+      const int nid = make_id(cell, r, 0, bucket_of(tn));
+      bool is_new = false;
+      if (SearchState* const n = open(nid, cur.g + stop + spec.wait_step, is_new)) {
+        const double pen = policy.penalty(StepQuery{cell, cell, Decision::Wait, t + stop, tn, d_in, t, tn});
+        relax(*n, is_new, nid, cur.g + stop + spec.wait_step + pen, tn, cur.id, Decision::Wait, cell, r, 0);
+      }
     }
   }
   out.expanded = expanded;

@@ -50,6 +50,26 @@ struct Segment {
 double bang_bang_command(Phase1D s, Axis1D a) { return segment(s, a).u; }
 
 double bang_bang_advance(Phase1D& s, Axis1D a, double dt) {
+  // Two cases that cover about half of all vehicle-steps, computed with exactly the arithmetic of the loop below
+  // (so results are bit for bit the same): at rest on the target, and coasting at the speed limit for the whole
+  // step (segment_forward's coast branch with a duration of at least dt).
+  if (s.e == 0.0 && s.v == 0.0) {
+    s = {0.0, 0.0};
+    return 0.0;
+  }
+  {
+    const bool fwd = s.e >= 0.0;
+    const double e = fwd ? s.e : -s.e;
+    const double v = fwd ? s.v : -s.v;
+    if (!(v < a.v_max - kEps) && !(v > a.v_max + kEps)) {  // then v > 0, so segment_forward's max(v, 0) is v
+      const double b = braking_distance(v, a);
+      if (!(b >= e - kCurveEps) && !((e - b) / std::max(v, kEps) < dt)) {
+        const double dx = s.v * dt;  // + 0.5 * 0 * dt * dt, which adds nothing
+        s.e -= dx;
+        return dx;
+      }
+    }
+  }
   double moved = 0.0;
   double left = dt;
   for (int iter = 0; iter < kMaxSegments && left > 0.0; ++iter) {

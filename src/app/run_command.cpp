@@ -1,6 +1,7 @@
 #include "src/app/run_command.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "src/app/setup.hpp"
 #include "src/app/snapshot.hpp"
 #include "src/app/lifelong_view.hpp"
+#include "src/app/mission_log.hpp"
 #include "src/app/steady_window.hpp"
 #include "src/core/cpu_clock.hpp"
 #include "src/core/input_error.hpp"
@@ -26,12 +28,14 @@ struct RunArgs {
   std::string snapshot;  // --snapshot FILE.png
   double at = -1;        // --at S (-1: the end of the run)
   int threads = 1;       // --threads N
+  std::string missions;  // --missions FILE.csv
 };
 
 int do_run(const RunArgs& a) {
   Scenario sc = load_with_options(a.scenario, a.opt);
   const std::string json_path = a.json.empty() ? sc.json_out : a.json;
   if (!json_path.empty()) check_writable(json_path, "--json");
+  if (!a.missions.empty()) check_writable(a.missions, "--missions");
   if (!a.snapshot.empty()) check_snapshot(a.snapshot, a.at, sc.duration);
   auto sim = make_simulator(sc);
   sim->set_strict(a.strict);
@@ -44,7 +48,15 @@ int do_run(const RunArgs& a) {
   const auto tick = [&](const Simulator& s) { progress.update(s.world().time); };
   // The fleet's totals at the end of `warmup` (averages cover [warmup, end]) and at half time (throughput_window).
   MarkedRun marked(*sim, sc.warmup, sc.duration, [&] { return cpu_now() - cpu0; });
-  const auto run_to = [&](double t) { marked.run_to(t, tick); };
+  // With --missions the run is stepped one physics step at a time so the log sees every step (the same steps).
+  std::unique_ptr<MissionLog> log = a.missions.empty() ? nullptr : std::make_unique<MissionLog>(*sim);
+  const auto run_to = [&](double t) {
+    if (!log) return marked.run_to(t, tick);
+    for (long k = sim->world().step + 1; k <= std::lround(t / sc.dt); ++k) {
+      marked.run_to(static_cast<double>(k) * sc.dt, tick);
+      log->observe(*sim);
+    }
+  };
   try {
     if (!a.snapshot.empty()) {
       run_to(snapshot_time(a.at, sc.duration));
@@ -90,6 +102,7 @@ int do_run(const RunArgs& a) {
                  s.stall_events, s.stalls_open);
   }
   if (!json_path.empty()) write_file_atomic(json_path, j.dump(2) + "\n");
+  if (log) write_file_atomic(a.missions, log->csv());
   return 0;
 }
 
@@ -101,6 +114,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   add_scenario_options(cmd, args->opt);
   cmd->add_option("--json", args->json, "Write the run JSON to FILE");
+  cmd->add_option("--missions", args->missions,
+                  "Write one CSV row per completed mission to FILE: free-flow time, distance, time moving, turning "
+                  "and standing (diagnostic; the run is unchanged)");
   cmd->add_flag("--strict", args->strict, "Abort at the first safety violation (exit 3)");
   cmd->add_flag("--quiet", args->quiet, "No progress line");
   cmd->add_option("--snapshot", args->snapshot, "Write the platform view at --at to FILE.png (1024x1024)");

@@ -91,7 +91,8 @@ struct Encounters {
   // The layer (from, t_from, d): this vehicle stays in `from` until t_next, as a published trajectory would.
   double penalty(const StepQuery& q) const {
     double c = congestion_cost(hub, q.to, q.d);
-    if (lanes && !lanes->allows(q.from, q.d)) c += p.lane_cost;  // a move against the lane (Rot and Wait never are)
+    // A move against the lane (Rot and Wait never are); along a row priced by lane_cost_rows (resolved, >= 0).
+    if (lanes && !lanes->allows(q.from, q.d)) c += is_horizontal(move_dir(q.d)) ? p.lane_cost_rows : p.lane_cost;
     if (scale > 0.0 && q.t_from <= p.horizon) {
       const auto st = near(q.from);
       c += scale * encounter_sum(row(q.d, q.d_in), st.begin(), st.end(), (now + q.t_from) - p.time_tol,
@@ -146,8 +147,9 @@ double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell
   return sum + worst;
 }
 
-AhaPlanner::AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule)
-    : p_(p), lane_rule_(p.lane_cost > 0.0 ? lane_rule : std::nullopt) {
+AhaPlanner::AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule) : p_(p) {
+  if (p_.lane_cost_rows < 0.0) p_.lane_cost_rows = p_.lane_cost;  // rows priced like columns
+  if (p_.lane_cost > 0.0 || p_.lane_cost_rows > 0.0) lane_rule_ = lane_rule;
   for (int d = 0; d < kNumDecisions; ++d) {
     for (int d_in = 0; d_in < kNumDecisions; ++d_in) {
       for (int theirs = 0; theirs < kNumDecisions; ++theirs) {

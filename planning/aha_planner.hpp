@@ -24,13 +24,15 @@ struct AhaParams {
   double final_hold = 2.0;     ///< a vehicle at the end of its trajectory is assumed to stay this long, s
   long max_expansions = 20000; ///< search bound; beyond it the vehicle waits and retries
   double lane_cost = 0.0;      ///< lane prior: extra cost of a move against the one-way lane FHA would use there, s (0: off)
+  double lane_cost_rows = -1.0; ///< lane prior on moves along a row (E/W): their extra cost against the lane, s
+                                ///< (< 0: lane_cost, as for N/S moves; 0: rows two-way, only the columns' lanes priced)
 };
 
 /// "aha": time-augmented A* with encounter costs delta_h / delta_s / delta_block / delta_0.
 class AhaPlanner final : public Planner {
  public:
-  /// An AHA planner with the given parameters; with lane_cost > 0, `lane_rule` names the lanes priced (built from
-  /// the hub's grid at the first plan).
+  /// An AHA planner with the given parameters; with lane_cost > 0 (or lane_cost_rows > 0), `lane_rule` names the
+  /// lanes priced (built from the hub's grid at the first plan).
   explicit AhaPlanner(const AhaParams& p, std::optional<LaneRule> lane_rule = std::nullopt);
   /// "aha".
   std::string_view name() const override { return "aha"; }

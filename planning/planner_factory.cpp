@@ -49,6 +49,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound in expanded nodes; beyond it the vehicle waits, retries"},
       {"lane_cost", 0.0, 0.0, 1e6,
        "lane prior: extra cost of a move against the one-way lane FHA would use in that cell, s (0: off)"},
+      {"lane_cost_rows", -1.0, -1.0, 1e6,
+       "lane prior on moves along a row (E/W) against the lane, s (-1: lane_cost; 0: rows two-way, columns only)"},
       {"priority_after", 10.0, 0.0, 1e6,
        "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
   };
@@ -169,7 +171,8 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
     a.final_hold = get("final_hold");
     a.max_expansions = static_cast<long>(get("max_expansions"));
     a.lane_cost = get("lane_cost");
-    if (a.lane_cost <= 0.0) return std::make_unique<AhaPlanner>(a);
+    a.lane_cost_rows = get("lane_cost_rows");
+    if (a.lane_cost <= 0.0 && a.lane_cost_rows <= 0.0) return std::make_unique<AhaPlanner>(a);
     // The lanes FHA would use here; a soft prior need not keep every target reachable, so a floor no layout
     // serves still gets the map's aisles.
     const Grid grid = sc.make_grid();

@@ -112,6 +112,45 @@ TEST(AhaPlanner, LaneCostKeepsToTheLanesWhenTheDetourIsCheaperThanThePenalties) 
   EXPECT_EQ(against(c.trajectory), 4);
 }
 
+TEST(AhaPlanner, LaneCostRowsZeroPricesOnlyTheColumnLanes) {
+  // 10x10 torus, paper lanes: row 3 runs W, column 3 runs S. lane_cost 10 with lane_cost_rows 0: a move along a
+  // row against its lane is free (4 cells E from [2, 3] to [6, 3]), a move along a column against its lane still
+  // costs 10 s (from [3, 2] to [3, 6] the 6 cells S round the torus instead of 4 N).
+  const Grid g(10, true);
+  Hub hub(g, 1);
+  const FhaLanes lanes(g, LaneRule::Parity);
+  auto against = [&](const Trajectory& tr) {
+    int n = 0;
+    for (std::size_t k = 0; k + 1 < tr.steps.size(); ++k)
+      n += !lanes.allows(g.index(tr.steps[k].s.cell), tr.steps[k].d);
+    return n;
+  };
+  AhaParams p;
+  p.lane_cost = 10.0;
+  p.lane_cost_rows = 0.0;
+  AhaPlanner cols(p, LaneRule::Parity);
+  const PlanResult row = cols.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub);
+  ASSERT_TRUE(row.found);
+  EXPECT_EQ(against(row.trajectory), 4);
+  EXPECT_EQ(row.trajectory.steps.front().d, Decision::E);
+  const PlanResult col = cols.plan(request(0, {{3, 2}, Orient::V}, {3, 6}), hub);
+  ASSERT_TRUE(col.found);
+  EXPECT_EQ(against(col.trajectory), 0);
+  EXPECT_EQ(col.trajectory.steps.front().d, Decision::S);
+  // The default (-1) prices rows like columns: the row trip goes W round the torus.
+  p.lane_cost_rows = -1.0;
+  AhaPlanner both(p, LaneRule::Parity);
+  const PlanResult r2 = both.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub);
+  ASSERT_TRUE(r2.found);
+  EXPECT_EQ(against(r2.trajectory), 0);
+  // Rows only (lane_cost 0, lane_cost_rows 10): the column trip takes the 4 cells N, the row trip goes W.
+  p.lane_cost = 0.0;
+  p.lane_cost_rows = 10.0;
+  AhaPlanner rows(p, LaneRule::Parity);
+  EXPECT_EQ(rows.plan(request(0, {{3, 2}, Orient::V}, {3, 6}), hub).trajectory.steps.front().d, Decision::N);
+  EXPECT_EQ(rows.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub).trajectory.steps.front().d, Decision::W);
+}
+
 TEST(AhaPlanner, WaitsForACrossingVehicle) {
   const Grid g(24, true);
   Hub hub(g, 2);

@@ -47,6 +47,8 @@ TEST(PlannerFactory, AhaLaneCostFromTheScenarioPricesTheLanesFhaWouldUse) {
   };
   EXPECT_EQ(first_move(""), Decision::E);
   EXPECT_EQ(first_move(", aha: {lane_cost: 10}"), Decision::W);
+  EXPECT_EQ(first_move(", aha: {lane_cost: 10, lane_cost_rows: 0}"), Decision::E);  // rows two-way
+  EXPECT_EQ(first_move(", aha: {lane_cost_rows: 10}"), Decision::W);                  // rows only
 }
 
 }  // namespace hw

@@ -166,8 +166,8 @@ constexpr double kKivaSeconds = 20.0;
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds (20 s: with the lane prior
 // the first mission ends after 10 s).
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0xf3a71beefcf4c540ull},
-    {"aha", "box2d", 0x8d8fc1dacf14603eull},
+    {"aha", "ideal", 0x9098ee406b5db295ull},
+    {"aha", "box2d", 0x323c795530466cffull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -259,11 +259,17 @@ TEST(StallPriorityKiva, GridlocksOpenWithoutItAreClearedWithIt) {
     o.vehicles = planner == "whca" ? 50 : 100;
     o.duration = 300;
     o.seed = seed;
-    o.sets = {"planner." + planner + ".priority_after=0"};
+    // AHA's lock was found with the lane prior on rows and columns (lane_cost 2, the Kiva scenarios' setting until
+    // they priced the columns only); with the columns-only prior this seed does not lock, so the test pins it.
+    const std::vector<std::string> lanes =
+        planner == "aha" ? std::vector<std::string>{"planner.aha.lane_cost=2", "planner.aha.lane_cost_rows=-1"}
+                         : std::vector<std::string>{};
+    o.sets = lanes;
+    o.sets.push_back("planner." + planner + ".priority_after=0");
     auto off = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));
     off->run_until(300.0);
     EXPECT_GT(open_before(*off, 200.0), 0);
-    o.sets.clear();
+    o.sets = lanes;
     auto on = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));
     on->run_until(300.0);
     const RunSummary s = on->summary();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "planning/planner_factory.hpp"
+#include "src/app/setup.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
 namespace hw {
@@ -44,6 +45,27 @@ TEST(WarehouseFleet, EveryPlannerWith100And200Vehicles) {
 
 TEST(WarehouseFleet, UnitTimeFleets) {
   for (const std::string& p : planner_names()) run_fleet(p, 200, true, 20.0);
+}
+
+TEST(WarehouseFleet, ColumnLanePriorOutdeliversRowsAndColumnsAt100Vehicles) {
+  // kiva_33x46_unit_time.yaml prices AHA's lane prior on the columns only (lane_cost 3, lane_cost_rows 0: the
+  // aisles two-way). At 100 vehicles over 300 s (seed 1) that delivers 706 missions against 619 with the lanes on
+  // rows and columns (lane_cost 2, its earlier setting): the aisles' one-way rows make vehicles drive round.
+  auto missions = [](const std::vector<std::string>& sets) {
+    RunOptions o;
+    o.planner = "aha";
+    o.vehicles = 100;
+    o.duration = 300;
+    o.seed = 1;
+    o.sets = sets;
+    auto sim = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));
+    sim->run_until(300.0);
+    EXPECT_EQ(sim->summary().safety.total(), 0);
+    return sim->summary().missions_completed;
+  };
+  const long cols = missions({});
+  const long both = missions({"planner.aha.lane_cost=2", "planner.aha.lane_cost_rows=-1"});
+  EXPECT_GT(cols, 1.08 * static_cast<double>(both)) << cols << " against " << both;
 }
 
 TEST(WarehouseFleet, StartsOnHomeCells) {

@@ -32,6 +32,7 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   j["throughput"] = s.throughput;
   j["plans"] = s.plans;
   j["failed_plans"] = s.failed_plans;
+  j["planner_calls"] = s.planner_calls;
   j["plan_time_mean_us"] = s.plan_time_mean_us;
   j["plan_time_max_us"] = s.plan_time_max_us;
   j["faults_injected"] = s.faults_injected;

@@ -169,6 +169,7 @@ void Simulator::plan(int v, double cost_scale, bool commit) {
   PlanResult res = planner_->plan(req, w_.hub);
   const double us = 1e6 * (thread_cpu_s() - t0);
   w_.plan_time_total_us += us;
+  ++w_.planner_calls;
   w_.plan_time_max_us = std::max(w_.plan_time_max_us, us);
   if (commit) {
     adopt_plan(model_, w_, v, std::move(res), req.start);
@@ -258,8 +259,9 @@ RunSummary Simulator::summary() const {
     s.avg_speed = active_time > 0 ? dist / active_time : 0.0;  // over working vehicles only
     s.throughput = s.missions_completed / w_.time;
   }
-  const long calls = s.plans + s.failed_plans;
-  s.plan_time_mean_us = calls ? w_.plan_time_total_us / calls : 0.0;
+  // Per planner call: plans and failed_plans also count adopted stall-priority pushes, which call no planner.
+  s.planner_calls = w_.planner_calls;
+  s.plan_time_mean_us = s.planner_calls ? w_.plan_time_total_us / s.planner_calls : 0.0;
   s.plan_time_max_us = w_.plan_time_max_us;
   s.safety = w_.safety;
   s.min_margin_cells = monitor_.margin_on() ? monitor_.min_margin() : std::nan("");

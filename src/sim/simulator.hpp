@@ -38,8 +38,9 @@ struct RunSummary {
   double avg_speed = 0.0;        ///< distance travelled while active / time active, summed over vehicles, cells/s
   long missions_completed = 0;   ///< missions done by all vehicles
   double throughput = 0.0;       ///< missions per simulated second
-  long plans = 0;                ///< successful plan() calls
+  long plans = 0;                ///< plans adopted or published (successful plan() calls and stall-priority pushes)
   long failed_plans = 0;         ///< plan() calls that found no path
+  long planner_calls = 0;        ///< plan() calls of the planner (the denominator of plan_time_mean_us)
   double plan_time_mean_us = 0;  ///< mean CPU time (thread) of one plan() call, microseconds
   double plan_time_max_us = 0;   ///< longest plan() call (thread CPU time), microseconds
   SafetyCounts safety;           ///< invariant violations and contacts

@@ -119,6 +119,7 @@ struct WorldState {
   long faults_injected = 0;              ///< failures + delayed grants + lost messages + rogue vehicles injected
   std::vector<RogueState> rogue;         ///< per vehicle when `faults.rogue` is configured, else empty
   double plan_time_total_us = 0.0;       ///< CPU time (this thread) of all plan() calls, microseconds (measured, not hashed)
+  long planner_calls = 0;                ///< plan() calls (a stall-priority push calls none), counted with plan_time_total_us (not hashed)
   double plan_time_max_us = 0.0;         ///< longest plan() call, microseconds (measured, not hashed)
 };
 

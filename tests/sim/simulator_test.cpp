@@ -108,4 +108,28 @@ TEST(Simulator, SummaryAddsUpTheVehicles) {
   EXPECT_DOUBLE_EQ(s.throughput, missions / 10.0);
 }
 
+// plan_time_mean_us is per planner call: stall-priority pushes count in `plans` (they are adopted like plans) but
+// call no planner, so they must not dilute the mean. A crowded Kiva floor pushes within a minute.
+TEST(Simulator, PlanTimeMeanIsPerPlannerCallNotPerAdoptedPlan) {
+  auto sim = test::sim_from_yaml(R"(
+map:
+  warehouse: {shelf_rows: 8, blocks: 3, block_length: 10, home_pairs: 2}
+missions: {targets: endpoints, starts: free}
+vehicles: {count: 100}
+limits: {v_max: 1, accel: inf}
+dynamics: ideal
+planner: {name: aha}
+seed: 1
+duration: 60
+)");
+  sim->run_until(60.0);
+  const RunSummary s = sim->summary();
+  const WorldState& w = sim->world();
+  ASSERT_GT(w.planner_calls, 0);
+  EXPECT_LT(w.planner_calls, s.plans + s.failed_plans);  // some plans were pushes
+  EXPECT_EQ(s.planner_calls, w.planner_calls);
+  EXPECT_NEAR(s.plan_time_mean_us * static_cast<double>(s.planner_calls), w.plan_time_total_us,
+              1e-9 * w.plan_time_total_us);
+}
+
 }  // namespace hw

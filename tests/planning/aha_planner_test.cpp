@@ -24,6 +24,13 @@ Trajectory straight(const Grid& g, DiscreteState s, Decision d, int n, double t0
   return make_trajectory(g, s, t0, std::vector<Decision>(n, d), {}, Limits{});
 }
 
+// Steps of tr that move against the lanes.
+int moves_against(const Grid& g, const FhaLanes& lanes, const Trajectory& tr) {
+  int n = 0;
+  for (std::size_t k = 0; k + 1 < tr.steps.size(); ++k) n += !lanes.allows(g.index(tr.steps[k].s.cell), tr.steps[k].d);
+  return n;
+}
+
 PlanRequest request(int v, DiscreteState s, Cell goal) {
   PlanRequest r;
   r.vehicle = v;
@@ -87,12 +94,7 @@ TEST(AhaPlanner, LaneCostKeepsToTheLanesWhenTheDetourIsCheaperThanThePenalties) 
   const Grid g(10, true);
   Hub hub(g, 1);
   const FhaLanes lanes(g, LaneRule::Parity);
-  auto against = [&](const Trajectory& tr) {
-    int n = 0;
-    for (std::size_t k = 0; k + 1 < tr.steps.size(); ++k)
-      n += !lanes.allows(g.index(tr.steps[k].s.cell), tr.steps[k].d);
-    return n;
-  };
+  auto against = [&](const Trajectory& tr) { return moves_against(g, lanes, tr); };
   AhaParams p;
   AhaPlanner plain(p);
   const PlanResult a = plain.plan(request(0, {{2, 3}, Orient::H}, {6, 3}), hub);
@@ -119,12 +121,7 @@ TEST(AhaPlanner, LaneCostRowsZeroPricesOnlyTheColumnLanes) {
   const Grid g(10, true);
   Hub hub(g, 1);
   const FhaLanes lanes(g, LaneRule::Parity);
-  auto against = [&](const Trajectory& tr) {
-    int n = 0;
-    for (std::size_t k = 0; k + 1 < tr.steps.size(); ++k)
-      n += !lanes.allows(g.index(tr.steps[k].s.cell), tr.steps[k].d);
-    return n;
-  };
+  auto against = [&](const Trajectory& tr) { return moves_against(g, lanes, tr); };
   AhaParams p;
   p.lane_cost = 10.0;
   p.lane_cost_rows = 0.0;

@@ -33,6 +33,9 @@ struct PlanResult {
   long expanded = 0;      ///< nodes expanded by the search
 };
 
+/// Default of PlannerOptions::priority_max (the stall priority's cap before it became a parameter).
+inline constexpr int kDefaultPriorityMax = 4;
+
 /// Options every planner shares, applied by the simulator around plan() calls.
 struct PlannerOptions {
   double replan_after = 3.0;       ///< t-hat: re-plan after this long without moving, s
@@ -42,6 +45,7 @@ struct PlannerOptions {
   int iterative_rounds = 1;        ///< planning rounds for vehicles planning in the same hub round (1 = off)
   double iterative_step = 0.0;     ///< factor added to conflict costs each round (0: 1/(rounds-1)); last round 1
   double priority_after = 0.0;     ///< stall priority: a vehicle without progress this long gets priority, s (0: off)
+  int priority_max = kDefaultPriorityMax;  ///< stall priority: at most this many vehicles hold priority at once
 };
 
 /// A grid planner. The hub is read-only: planners never reserve.

@@ -39,7 +39,7 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
     }
     std::sort(old.begin(), old.end());  // oldest first, then by index: deterministic
     for (const auto& [since, v] : old) {
-      if (static_cast<int>(order_.size()) >= kMaxPriority) break;
+      if (static_cast<int>(order_.size()) >= m.opt.priority_max) break;
       rank_[v] = static_cast<int>(order_.size());
       order_.push_back(v);
     }

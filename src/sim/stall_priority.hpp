@@ -17,8 +17,6 @@
 
 namespace hw {
 
-/// At most this many vehicles hold priority at once (the oldest stalls).
-inline constexpr int kMaxPriority = 4;
 /// Meetings with a priority vehicle's published trajectory are looked for this far ahead, s.
 inline constexpr double kYieldWindow = 15.0;
 /// At most this many vehicles re-plan to yield in one hub round (bounds the planning time of a round).
@@ -53,7 +51,8 @@ bool can_plan_now(const WorldState& w, int v);
 class StallPriority {
  public:
   /// Recomputes the order from the progress clocks: vehicles without progress for `after` s (active, with a
-  /// target), oldest first, then by index, at most kMaxPriority; clears priority_planned of those that lost it.
+  /// target), oldest first, then by index, at most m.opt.priority_max (`planner.NAME.priority_max`); clears
+  /// priority_planned of those that lost it.
   void update(const SimModel& m, WorldState& w, double after);
   /// Records the cells (dense) each priority vehicle's published trajectory passes from now to kYieldWindow
   /// ahead, in order, each once (call after the priority vehicles have planned).

@@ -51,4 +51,18 @@ TEST(PlannerFactory, AhaLaneCostFromTheScenarioPricesTheLanesFhaWouldUse) {
   EXPECT_EQ(first_move(", aha: {lane_cost_rows: 10}"), Decision::W);                  // rows only
 }
 
+TEST(PlannerFactory, StallPriorityCapComesFromThePlannersBlock) {
+  auto options = [](const std::string& planner) {
+    const Scenario sc = parse_scenario("grid: {size: 10}\nvehicles: {count: 1}\nplanner: " + planner + "\n", "<test>",
+                                       planner_catalog());
+    PlannerOptions opt;
+    make_planner(sc, opt);
+    return opt;
+  };
+  EXPECT_EQ(options("{name: aha}").priority_max, kDefaultPriorityMax);
+  EXPECT_EQ(options("{name: aha, aha: {priority_max: 2}}").priority_max, 2);
+  EXPECT_EQ(options("{name: whca, whca: {priority_max: 3}}").priority_max, 3);
+  EXPECT_EQ(options("{name: whca, aha: {priority_max: 2}}").priority_max, kDefaultPriorityMax);  // not its block
+}
+
 }  // namespace hw

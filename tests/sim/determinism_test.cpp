@@ -164,10 +164,10 @@ const std::string kKiva = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/warehou
 constexpr double kKivaSeconds = 20.0;
 
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds (20 s: with the lane prior
-// the first mission ends after 10 s).
+// the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0x9098ee406b5db295ull},
-    {"aha", "box2d", 0x323c795530466cffull},
+    {"aha", "ideal", 0xcc1b426dc53b9845ull},
+    {"aha", "box2d", 0xf7dd3a7d46ab2706ull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -95,16 +95,23 @@ TEST(StallPriority, OldestFirstThenByIndexAtMostTheCapAndYieldToIsThePrefix) {
 
 TEST(StallPriority, NoMoreThanTheCapHoldPriority) {
   std::string yaml = "grid: {size: 12}\ndynamics: ideal\nvehicles:\n  list:\n";
-  for (int v = 0; v < kMaxPriority + 3; ++v)
+  for (int v = 0; v < kDefaultPriorityMax + 3; ++v)
     yaml += "    - {start: [" + std::to_string(v) + ", 0], heading: H, targets: [[" + std::to_string(v) + ", 5]]}\n";
   yaml += "planner: {name: aha}\nduration: 10\n";
   Fixture f(yaml.c_str());
   f.w.time = 100.0;
-  for (int v = 0; v < kMaxPriority + 3; ++v) f.w.vehicles[v].last_progress = 50.0 + v;  // 0 is the oldest
+  for (int v = 0; v < kDefaultPriorityMax + 3; ++v) f.w.vehicles[v].last_progress = 50.0 + v;  // 0 is the oldest
   StallPriority p;
   p.update(f.m, f.w, 10.0);
-  ASSERT_EQ(static_cast<int>(p.order().size()), kMaxPriority);
-  for (int k = 0; k < kMaxPriority; ++k) EXPECT_EQ(p.order()[k], k);
+  ASSERT_EQ(static_cast<int>(p.order().size()), kDefaultPriorityMax);
+  for (int k = 0; k < kDefaultPriorityMax; ++k) EXPECT_EQ(p.order()[k], k);
+  // planner.NAME.priority_max lowers the cap: the two oldest only; the others lose priority.
+  f.opt.priority_max = 2;
+  f.w.vehicles[3].priority_planned = true;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
+  EXPECT_EQ(p.rank(3), -1);
+  EXPECT_FALSE(f.w.vehicles[3].priority_planned);
 }
 
 TEST(StallPriority, APushRunsAheadAlongThePathAndStepsAsideIntoTheFreeCell) {

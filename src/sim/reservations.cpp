@@ -47,7 +47,11 @@ void Reservations::reserve(const SimModel& m, WorldState& w, int v) {
     if (!w.hub.holds(v, m.grid.index(leg_cell(m.grid, r, n, g_cell)))) {
       const int want = std::min(n, here + static_cast<int>(std::ceil(gd - kCellEps)));
       if (want > here) {
-        send_request(m, w, v, std::span<const int>(r.leg.data() + here + 1, want - here));
+        // The cells from leg_cell, not from r.leg's heap storage (first touched here: a cache miss per vehicle
+        // and round on large fleets, most of them vehicles held up that ask again every round).
+        ask_.clear();
+        for (int k = here + 1; k <= want; ++k) ask_.push_back(m.grid.index(leg_cell(m.grid, r, n, k)));
+        send_request(m, w, v, ask_);
         reply_lost = grant_reply_lost(m, w);  // the hub granted, but the vehicle never hears of it this round
       }
     }

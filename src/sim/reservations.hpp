@@ -30,6 +30,7 @@ class Reservations {
 
  private:
   std::vector<int> keep_;  // scratch: cells vehicle v keeps
+  std::vector<int> ask_;   // scratch: cells vehicle v asks for
 };
 
 }  // namespace hw

@@ -9,6 +9,6 @@ dynamics: ideal
 planner:
   name: whca
   aha: {lane_cost: 3, lane_cost_rows: 0, priority_max: 2}   # with --planner aha: the lane prior on the cross-aisles and columns only; stall priority for 2 vehicles at a time (docs/warehouse.md)
-  whca: {window: 30, period: 0}
+  whca: {window: 30, period: 0, priority_max: 16}   # stall priority for 16 vehicles at a time (docs/warehouse.md)
 seed: 1
 duration: 200

@@ -20,6 +20,7 @@ for w in "${which[@]}"; do
   python3 scenarios/warehouse/warehouse_table.py "$OUT/$w/results.csv" > "$OUT/$w/table.md"
   python3 - "$OUT/$w/results.csv" <<'PY'
 import csv, sys
+csv.field_size_limit(sys.maxsize)
 p = sys.argv[1]
 rows = list(csv.DictReader(open(p)))
 cols = [c for c in rows[0].keys() if c not in ("stalls", "timeline")]

@@ -7,6 +7,9 @@ mean plan() time (µs) and the I1-I3 violation total.
 import csv, json, os, sys
 from collections import defaultdict
 
+# A run's `stalls` column lists every stall event: at 300+ WHCA* vehicles it outgrows csv's 128 KB field default.
+csv.field_size_limit(sys.maxsize)
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "paper"))
 from ci95 import ci  # noqa: E402  (mean, 95 % t half-width, n)
 

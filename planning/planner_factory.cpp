@@ -53,7 +53,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
        "lane prior on moves along a row (E/W) against the lane, s (-1: lane_cost; 0: rows two-way, columns only)"},
       {"priority_after", 10.0, 0.0, 1e6,
        "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
-      {"priority_max", 4.0, 1.0, 1000.0, "stall priority: at most this many vehicles hold priority at once (the oldest)"},
+      {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
+       "stall priority: at most this many vehicles hold priority at once (the oldest)"},
   };
   if (name == "myopic") return myopic;
   if (name == "rba" || name == "fha") return rba;
@@ -67,7 +68,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound; beyond it the vehicle takes the plain shortest path"},
       {"priority_after", 10.0, 0.0, 1e6,
        "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
-      {"priority_max", 4.0, 1.0, 1000.0, "stall priority: at most this many vehicles hold priority at once (the oldest)"},
+      {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
+       "stall priority: at most this many vehicles hold priority at once (the oldest)"},
   };
   if (name == "aha") return aha;
   if (name == "whca") return whca;
@@ -140,8 +142,9 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
   options.congestion_c_max = get("congestion.c_max");
   options.iterative_rounds = static_cast<int>(get("iterative.rounds"));
   options.iterative_step = get("iterative.step");
-  options.priority_after = name == "aha" || name == "whca" ? get("priority_after") : 0.0;
-  if (name == "aha" || name == "whca") options.priority_max = static_cast<int>(get("priority_max"));
+  const bool stall_priority = name == "aha" || name == "whca";  // the planners that take stall priority's keys
+  options.priority_after = stall_priority ? get("priority_after") : 0.0;
+  if (stall_priority) options.priority_max = static_cast<int>(get("priority_max"));
   if (name == "myopic") return std::make_unique<MyopicPlanner>(get("delta"));
   if (name == "rba") return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), false);
   if (name == "fha") {

@@ -148,7 +148,8 @@ void IdealDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
 
 void IdealDynamics::step_vehicles(std::span<const MotionGoal> goals, double dt, std::span<VehicleState> states,
                                   std::size_t begin, std::size_t end) {
-  for (std::size_t i = begin; i < end; ++i) ideal_advance(def_.grid, def_.limits, goals[i], dt, states[i]);
+  for (std::size_t i = begin; i < end; ++i)
+    if (!ideal_rest_step(def_.limits, goals[i], states[i])) ideal_advance(def_.grid, def_.limits, goals[i], dt, states[i]);
 }
 
 }  // namespace hw

@@ -81,19 +81,17 @@ void Box2dContactMonitor::set_obstacles(std::span<b2Body* const> obstacles) {
   }
 }
 
-void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
-  seam_.clear();
-  if (!grid_.wrap()) return;
+// The bodies near each seam's low and high edges (obstacles first: n_lo / n_hi of them). Two bodies can touch only
+// if their centres are within reach_ along each axis, so a pair across the seam has one centre below reach_ and the
+// other above L - reach_. One pass over the bodies for both axes.
+void Box2dContactMonitor::collect_edges(std::span<b2Body* const> bodies, std::size_t n_lo[2], std::size_t n_hi[2]) {
   const double l = grid_.size();
-  std::size_t n_lo[2], n_hi[2];
   for (int axis = 0; axis < 2; ++axis) {
     lo_[axis].assign(static_lo_[axis].begin(), static_lo_[axis].end());
     hi_[axis].assign(static_hi_[axis].begin(), static_hi_[axis].end());
     n_lo[axis] = lo_[axis].size();
     n_hi[axis] = hi_[axis].size();
   }
-  // Two bodies can touch only if their centres are within reach_ along each axis, so a pair across the
-  // seam has one centre below reach_ and the other above L - reach_. One pass over the bodies for both axes.
   for (b2Body* b : bodies) {
     const b2Vec2 p = b->GetPosition();
     if (p.x < reach_) lo_[0].push_back(b);
@@ -101,6 +99,13 @@ void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
     if (p.y < reach_) lo_[1].push_back(b);
     if (p.y > l - reach_) hi_[1].push_back(b);
   }
+}
+
+void Box2dContactMonitor::scan_seam_all_pairs(std::span<b2Body* const> bodies) {
+  seam_.clear();
+  if (!grid_.wrap()) return;
+  std::size_t n_lo[2], n_hi[2];
+  collect_edges(bodies, n_lo, n_hi);
   for (int axis = 0; axis < 2; ++axis) {
     const auto& lo = lo_[axis];
     const auto& hi = hi_[axis];
@@ -108,6 +113,59 @@ void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
     for (std::size_t i = 0; i < lo.size(); ++i)
       for (std::size_t k = (i < n_lo[axis] ? n_hi[axis] : 0); k < hi.size(); ++k)
         if (lo[i] != hi[k]) test_pair(lo[i], hi[k], axis == 0);
+  }
+}
+
+void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
+  seam_.clear();
+  if (!grid_.wrap()) return;
+  const double l = grid_.size();
+  // test_pair keeps a pair only if the centres are within reach_ along the seam too (the wrap-aware offset, to
+  // within rounding): so only the high-edge bodies within `window` of a low-edge body along the seam are tested,
+  // found by binary search in the high edge sorted along the seam. On a map too small for the window to be less
+  // than half a lap, every pair, as scan_seam_all_pairs.
+  const double window = reach_ + 1e-3;
+  if (2.0 * window >= l) {
+    scan_seam_all_pairs(bodies);
+    return;
+  }
+  std::size_t n_lo[2], n_hi[2];
+  collect_edges(bodies, n_lo, n_hi);
+  auto wrapped = [l](double c) { return c < 0.0 ? c + l : (c >= l ? c - l : c); };
+  for (int axis = 0; axis < 2; ++axis) {
+    const bool across_x = axis == 0;
+    const auto& lo = lo_[axis];
+    const auto& hi = hi_[axis];
+    hi_sorted_.clear();
+    for (std::size_t k = 0; k < hi.size(); ++k) {
+      const b2Vec2 p = hi[k]->GetPosition();
+      hi_sorted_.push_back({wrapped(across_x ? p.y : p.x), hi[k], k < n_hi[axis]});
+    }
+    std::sort(hi_sorted_.begin(), hi_sorted_.end(), [](const Edge& a, const Edge& b) { return a.along < b.along; });
+    auto first_at = [this](double c) {
+      return std::lower_bound(hi_sorted_.begin(), hi_sorted_.end(), c,
+                              [](const Edge& e, double v) { return e.along < v; });
+    };
+    for (std::size_t i = 0; i < lo.size(); ++i) {
+      b2Body* a = lo[i];
+      const bool fixed = i < n_lo[axis];
+      const b2Vec2 p = a->GetPosition();
+      const double c = wrapped(across_x ? p.y : p.x);
+      auto test_range = [&](double from, double to) {  // high-edge bodies with along in [from, to]
+        for (auto it = first_at(from); it != hi_sorted_.end() && it->along <= to; ++it)
+          if (!(fixed && it->fixed) && it->body != a) test_pair(a, it->body, across_x);
+      };
+      // [c - window, c + window] on the lap [0, L): one range, or two where it wraps past 0 or L.
+      if (c - window < 0.0) {
+        test_range(c - window + l, l);
+        test_range(0.0, c + window);
+      } else if (c + window >= l) {
+        test_range(c - window, l);
+        test_range(0.0, c + window - l);
+      } else {
+        test_range(c - window, c + window);
+      }
+    }
   }
 }
 

@@ -32,6 +32,9 @@ class Box2dContactMonitor final : public b2ContactListener {
   /// Finds the pairs that touch across the seam at the bodies' current poses (call before b2World::Step,
   /// so both tests see the same poses Box2D's collision pass sees).
   void scan_seam(std::span<b2Body* const> bodies);
+  /// scan_seam's answer by testing every pair of a body near a seam's low edge and one near its high edge (the scan
+  /// before it sorted the high edge), for tests: finish_step then counts the same pairs.
+  void scan_seam_all_pairs(std::span<b2Body* const> bodies);
   /// After b2World::Step: merges both sets and counts the pairs that were not touching the step before.
   void finish_step();
   /// Vehicle-vehicle contacts that began so far.
@@ -51,6 +54,13 @@ class Box2dContactMonitor final : public b2ContactListener {
  private:
   static std::uint64_t key(std::uint64_t a, std::uint64_t b);
   void test_pair(b2Body* a, b2Body* b, bool across_x);
+  void collect_edges(std::span<b2Body* const> bodies, std::size_t n_lo[2], std::size_t n_hi[2]);
+  /// A body near a seam's high edge, keyed by its coordinate along the seam (the other axis), wrapped into [0, L).
+  struct Edge {
+    double along;  ///< coordinate along the seam, cells
+    b2Body* body;  ///< the body
+    bool fixed;    ///< an obstacle (never tested against another obstacle)
+  };
 
   static constexpr double kObstacleHalf = 0.5 + 5e-4;  // half side of an obstacle box, with rounding margin
 
@@ -63,6 +73,7 @@ class Box2dContactMonitor final : public b2ContactListener {
   std::vector<std::uint64_t> prev_;
   std::vector<b2Body*> lo_[2], hi_[2];                // bodies near the low / high edge, per axis
   std::vector<b2Body*> static_lo_[2], static_hi_[2];  // obstacles near the low / high edge, per axis
+  std::vector<Edge> hi_sorted_;                      // scan_seam: hi_[axis] sorted by Edge::along
   long contacts_ = 0;
   long obstacle_contacts_ = 0;
 };

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <vector>
 
+#include "physics/box2d_contacts.hpp"
 #include "physics/box2d_dynamics.hpp"
+#include "src/core/limits.hpp"
+#include "src/core/rng.hpp"
 #include "tests/physics/box2d_test_util.hpp"
 
 namespace hw {
@@ -129,6 +132,77 @@ TEST(Box2dContacts, CountsContactsWithObstaclesSeparately) {
   EXPECT_EQ(obstacles, 1);
   EXPECT_EQ(contacts_after_hold(def, {{0.2, 8.5, 0, 0, 0}}, 3, &obstacles), 0);
   EXPECT_EQ(obstacles, 1);  // across the seam
+}
+
+// scan_seam (the high edge sorted along the seam, binary-searched) against scan_seam_all_pairs (every pair of the
+// two edges) on random crowds of vehicles near the seams and corners, with obstacles, on tori of 2 to 200 cells: the
+// same touching pairs every time.
+TEST(Box2dContacts, SortedSeamScanFindsTheSamePairsAsTestingEveryPair) {
+  Rng rng(917);
+  const Footprint fp;
+  const float skin = b2_polygonRadius;
+  long found = 0, corner = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int size = trial % 3 == 0 ? 200 : (trial % 3 == 1 ? 20 : 2 + static_cast<int>(rng.below(3)));
+    const Grid grid(size, true);
+    const double l = size;
+    b2World world(b2Vec2(0.0f, 0.0f));
+    auto coord = [&]() {
+      switch (rng.below(3)) {
+        case 0: return rng.uniform() * 1.2;
+        case 1: return l - rng.uniform() * 1.2;
+        default: return rng.uniform() * l;
+      }
+    };
+    std::vector<b2Body*> bodies, obstacles;
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(0.5 * fp.length) - skin, static_cast<float>(0.5 * fp.width) - skin);
+    const int n = size == 200 ? 400 : 60;
+    for (int i = 0; i < n; ++i) {
+      b2BodyDef bd;
+      bd.type = b2_dynamicBody;
+      bd.position.Set(static_cast<float>(coord()), static_cast<float>(coord()));
+      for (float* c : {&bd.position.x, &bd.position.y})
+        if (*c >= static_cast<float>(l)) *c = 0.0f;  // the backend keeps positions in [0, L)
+      bd.angle = rng.below(3) == 0 ? static_cast<float>(rng.uniform() * 1.5707963267948966)
+                                   : (rng.below(2) ? 0.0f : 1.5707964f);
+      bd.userData.pointer = static_cast<std::uintptr_t>(i);
+      b2Body* b = world.CreateBody(&bd);
+      b->CreateFixture(&box, 1.0f);
+      bodies.push_back(b);
+    }
+    b2PolygonShape cell;
+    cell.SetAsBox(0.5f - skin, 0.5f - skin);
+    for (int k = 0; k < 4 && size >= 4; ++k) {  // obstacles in edge cells
+      const int i = rng.below(2) ? 0 : size - 1, j = static_cast<int>(rng.below(static_cast<std::uint64_t>(size)));
+      b2BodyDef bd;
+      bd.position.Set(static_cast<float>(k % 2 ? i : j) + 0.5f, static_cast<float>(k % 2 ? j : i) + 0.5f);
+      bd.userData.pointer = kObstacleTag | static_cast<std::uintptr_t>(grid.index({k % 2 ? i : j, k % 2 ? j : i}));
+      b2Body* b = world.CreateBody(&bd);
+      b->CreateFixture(&cell, 0.0f);
+      obstacles.push_back(b);
+    }
+    Box2dContactMonitor sorted(grid, fp.half_diagonal()), every(grid, fp.half_diagonal());
+    sorted.set_obstacles(obstacles);
+    every.set_obstacles(obstacles);
+    sorted.scan_seam(bodies);
+    sorted.finish_step();
+    every.scan_seam_all_pairs(bodies);
+    every.finish_step();
+    ASSERT_EQ(sorted.touching(), every.touching()) << "trial " << trial << " on " << size << "x" << size;
+    EXPECT_EQ(sorted.contacts(), every.contacts());
+    EXPECT_EQ(sorted.obstacle_contacts(), every.obstacle_contacts());
+    found += static_cast<long>(every.touching().size());
+    for (std::uint64_t key : every.touching()) {  // a pair across a corner: far apart along both axes
+      const b2Vec2 a = bodies[key >> 32]->GetPosition();
+      const std::uint64_t hi = key & 0xffffffffu;
+      if (hi & kObstacleTag) continue;
+      const b2Vec2 b = bodies[hi]->GetPosition();
+      if (std::abs(a.x - b.x) > 0.5 * l && std::abs(a.y - b.y) > 0.5 * l) ++corner;
+    }
+  }
+  EXPECT_GT(found, 500);  // the crowds touch across the seams often
+  EXPECT_GT(corner, 10);  // ... and across the corners, where the window wraps
 }
 
 }  // namespace

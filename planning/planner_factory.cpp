@@ -55,6 +55,10 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
        "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
       {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
        "stall priority: at most this many vehicles hold priority at once (the oldest)"},
+      {"priority_release", 0.0, 0.0, 1e6,
+       "stall priority: a vehicle that got closer to its target within this long (not yet its best) gets none, s (0: off)"},
+      {"group_replan", 0.0, 0.0, 1.0,
+       "joint windowed re-plan of the vehicles around a vehicle stuck 20 s (unit time only): on (1/true) or off (0/false)"},
   };
   if (name == "myopic") return myopic;
   if (name == "rba" || name == "fha") return rba;
@@ -70,6 +74,10 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
        "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
       {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
        "stall priority: at most this many vehicles hold priority at once (the oldest)"},
+      {"priority_release", 0.0, 0.0, 1e6,
+       "stall priority: a vehicle that got closer to its target within this long (not yet its best) gets none, s (0: off)"},
+      {"group_replan", 0.0, 0.0, 1.0,
+       "joint windowed re-plan of the vehicles around a vehicle stuck 20 s (unit time only): on (1/true) or off (0/false)"},
   };
   if (name == "aha") return aha;
   if (name == "whca") return whca;
@@ -144,7 +152,11 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
   options.iterative_step = get("iterative.step");
   const bool stall_priority = name == "aha" || name == "whca";  // the planners that take stall priority's keys
   options.priority_after = stall_priority ? get("priority_after") : 0.0;
-  if (stall_priority) options.priority_max = static_cast<int>(get("priority_max"));
+  if (stall_priority) {
+    options.priority_max = static_cast<int>(get("priority_max"));
+    options.priority_release = get("priority_release");
+    options.group_replan = get("group_replan") != 0.0;
+  }
   if (name == "myopic") return std::make_unique<MyopicPlanner>(get("delta"));
   if (name == "rba") return std::make_unique<RbaPlanner>(get("delta"), get("horizon"), false);
   if (name == "fha") {

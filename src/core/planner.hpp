@@ -46,6 +46,10 @@ struct PlannerOptions {
   double iterative_step = 0.0;     ///< factor added to conflict costs each round (0: 1/(rounds-1)); last round 1
   double priority_after = 0.0;     ///< stall priority: a vehicle without progress this long gets priority, s (0: off)
   int priority_max = kDefaultPriorityMax;  ///< stall priority: at most this many vehicles hold priority at once
+  /// Stall priority: a vehicle that has got closer to its target within this long (though not closer than its best)
+  /// neither gets nor keeps priority: it is driving freely, s (0: off).
+  double priority_release = 0.0;
+  bool group_replan = false;       ///< joint windowed re-plan of the vehicles around a long-stuck vehicle on/off
 };
 
 /// A grid planner. The hub is read-only: planners never reserve.

@@ -90,6 +90,7 @@ void Simulator::hub_round() {
     reservations_.claim_after_turn(model_, w_, v);
   }
   if (prio && !priority_.order().empty()) yield_to_priority();
+  if (opt_.group_replan && w_.round % kStallCheckRounds == 0) replan_groups();
   // Reservation phase: the late hub's answers, then every active vehicle in order.
   process_due_requests(w_);
   for (int v = 0; v < sc_.vehicle_count; ++v)
@@ -146,6 +147,36 @@ void Simulator::yield_to_priority() {
     reservations_.reserve(model_, w_, x);
     reservations_.claim_after_turn(model_, w_, x);
   }
+}
+
+// Joint re-plans of stall groups: each group's plans are adopted, published and reserved together, as pushes are
+// (no planner call; the search's CPU time counts as one plan() call per group searched).
+void Simulator::replan_groups() {
+  const double t0 = thread_cpu_s();
+  const long searched = group_replan_.searched();
+  group_replan_.plan_round(model_, w_, priority_, [this](const GroupPlan& p) {
+    for (std::size_t i = 0; i < p.vehicles.size(); ++i) {
+      const int v = p.vehicles[i];
+      const VehicleState& s = w_.states[v];
+      PlanResult res;
+      res.trajectory = p.trajectories[i];
+      res.found = true;
+      adopt_plan(model_, w_, v, std::move(res), {grid_.cell_at(s.x, s.y), orient_of(s.theta)});
+      priority_.note_push(w_, v);  // stall priority leaves it to carry out its part
+      VehicleRuntime& r = w_.vehicles[v];
+      if (priority_.rank(v) >= 0) r.priority_planned = true;
+      r.yield_after = w_.time + opt_.replan_after;
+    }
+    for (int v : p.vehicles) {
+      reservations_.reserve(model_, w_, v);
+      reservations_.claim_after_turn(model_, w_, v);
+    }
+  });
+  if (group_replan_.searched() == searched) return;
+  const double us = 1e6 * (thread_cpu_s() - t0);
+  w_.plan_time_total_us += us;
+  w_.planner_calls += group_replan_.searched() - searched;
+  w_.plan_time_max_us = std::max(w_.plan_time_max_us, us);
 }
 
 void Simulator::plan(int v, double cost_scale, bool commit) {

@@ -18,6 +18,7 @@
 #include "src/sim/congestion.hpp"
 #include "src/sim/reservations.hpp"
 #include "src/sim/safety_monitor.hpp"
+#include "src/sim/stall_group_replan.hpp"
 #include "src/sim/stall_priority.hpp"
 #include "src/sim/sim_model.hpp"
 #include "src/sim/worker_pool.hpp"
@@ -87,6 +88,8 @@ class Simulator {
   const Planner& planner() const { return *planner_; }
   /// The safety monitor (which vehicles broke I2/I3 at the last step; its min_margin()).
   const SafetyMonitor& monitor() const { return monitor_; }
+  /// The joint re-plans of stall groups so far (planner.NAME.group_replan).
+  const StallGroupReplan& group_replan() const { return group_replan_; }
   /// The motion goals of the last step (what the controllers asked for).
   const std::vector<MotionGoal>& goals() const { return goals_; }
   /// Figures so far.
@@ -96,6 +99,8 @@ class Simulator {
   void hub_round();
   void plan(int v, double cost_scale, bool commit);
   void yield_to_priority();
+  // Joint re-plans of stall groups (planner.NAME.group_replan), at the stall detector's rounds.
+  void replan_groups();
   void sample_timeline();
 
   Scenario sc_;
@@ -116,6 +121,7 @@ class Simulator {
   std::vector<int> occupant_cells_;     // scratch: cell (dense) of each vehicle's centre this round
   std::vector<int> planning_;           // scratch: vehicles that plan in this hub round
   StallPriority priority_;              // stall priority of this hub round
+  StallGroupReplan group_replan_;       // joint re-plans of stall groups (planner.NAME.group_replan)
   std::vector<Yielder> yielders_;           // scratch: vehicles that must yield to a priority vehicle
   std::vector<Push> chain_;                 // scratch: the vehicles of one push and their trajectories
 };

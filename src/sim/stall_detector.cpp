@@ -5,18 +5,12 @@
 #include "src/core/distance_table.hpp"
 
 namespace hw {
-namespace {
-
-/// How far v still has to go: the route length to its target (breadth-first, around obstacles) on a map with
-/// obstacles, the Manhattan distance (equal to it) on an open grid, cells. A detour around a shelf block is then
-/// progress, not a stall.
+// A detour around a shelf block is progress, not a stall: the route length, not the Manhattan distance.
 int distance_to_go(const Grid& grid, Cell from, Cell target) {
   if (!grid.has_obstacles()) return grid.manhattan(from, target);
   const std::int32_t d = distance_table_for(grid).distance(from, target);
   return d == DistanceTable::kUnreachable ? grid.cells() : d;
 }
-
-}  // namespace
 
 void note_progress(const SimModel& m, WorldState& w, int v) {
   VehicleRuntime& r = w.vehicles[v];

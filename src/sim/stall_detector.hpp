@@ -13,6 +13,10 @@ inline constexpr long kStallCheckRounds = 10;
 /// At most this many stall events are recorded (bounds the run report).
 inline constexpr std::size_t kMaxStallEvents = 10000;
 
+/// How far a vehicle at `from` still has to go to `target`: the route length (breadth-first, around obstacles) on a
+/// map with obstacles, the Manhattan distance on an open grid; grid.cells() when unreachable, cells.
+int distance_to_go(const Grid& grid, Cell from, Cell target);
+
 /// Restarts vehicle v's progress clock: its current distance to its target is the best so far.
 void note_progress(const SimModel& m, WorldState& w, int v);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "src/sim/stall_detector.hpp"
+
 namespace hw {
 namespace {
 
@@ -31,11 +33,36 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
   const int n = m.sc.vehicle_count;
   rank_.assign(n, -1);
   order_.clear();
+  const double release = m.opt.priority_release;
+  if (release > 0.0 && static_cast<int>(local_of_.size()) != n) {
+    local_of_.assign(n, std::nan(""));
+    local_best_.assign(n, 0);
+    local_since_.assign(n, 0.0);
+    driving_back_.assign(n, 0);
+  }
   if (after > 0.0) {
     std::vector<std::pair<double, int>> old;
     for (int v = 0; v < n; ++v) {
       const VehicleRuntime& r = w.vehicles[v];
-      if (r.active && r.has_target && w.time - r.last_progress >= after) old.push_back({r.last_progress, v});
+      if (!(r.active && r.has_target && w.time - r.last_progress >= after)) {
+        if (release > 0.0) driving_back_[v] = 0;
+        continue;
+      }
+      if (release > 0.0) {
+        const VehicleState& s = w.states[v];
+        const int d = distance_to_go(m.grid, m.grid.cell_at(s.x, s.y), r.target);
+        if (!(local_of_[v] == r.last_progress)) {  // a new wait: its local clock starts where the wait began
+          local_of_[v] = r.last_progress;
+          local_best_[v] = d;
+          local_since_[v] = r.last_progress;
+        } else if (d < local_best_[v]) {
+          local_best_[v] = d;
+          local_since_[v] = w.time;
+        }
+        driving_back_[v] = w.time - local_since_[v] < release ? 1 : 0;
+        if (driving_back_[v]) continue;  // driving back toward its target: not stuck, no priority
+      }
+      old.push_back({r.last_progress, v});
     }
     std::sort(old.begin(), old.end());  // oldest first, then by index: deterministic
     for (const auto& [since, v] : old) {
@@ -46,6 +73,10 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
   }
   for (int v = 0; v < n; ++v)
     if (rank_[v] < 0) w.vehicles[v].priority_planned = false;
+}
+
+bool StallPriority::driving_back(int v) const {
+  return v >= 0 && v < static_cast<int>(driving_back_.size()) && driving_back_[v] != 0;
 }
 
 int StallPriority::rank(int v) const { return v >= 0 && v < static_cast<int>(rank_.size()) ? rank_[v] : -1; }

@@ -52,8 +52,14 @@ class StallPriority {
  public:
   /// Recomputes the order from the progress clocks: vehicles without progress for `after` s (active, with a
   /// target), oldest first, then by index, at most m.opt.priority_max (`planner.NAME.priority_max`); clears
-  /// priority_planned of those that lost it.
+  /// priority_planned of those that lost it. With m.opt.priority_release > 0 (`planner.NAME.priority_release`) a
+  /// vehicle that has got closer to its target within the last priority_release s (though not closer than its best:
+  /// one sent round and driving back) is passed over, so the slot goes to a vehicle that stands.
   void update(const SimModel& m, WorldState& w, double after);
+  /// True if vehicle v has got closer to its target within the last m.opt.priority_release s, counted from its
+  /// distance to go when it went `after` s without progress (the run's own best is not reached yet); updated by
+  /// update(). Always false with priority_release 0.
+  bool driving_back(int v) const;
   /// Records the cells (dense) each priority vehicle's published trajectory passes from now to kYieldWindow
   /// ahead, in order, each once (call after the priority vehicles have planned).
   void record_paths(const SimModel& m, const WorldState& w);
@@ -91,7 +97,13 @@ class StallPriority {
   std::vector<int> order_;
   std::vector<std::vector<int>> paths_;  // per rank: recorded path cells
   std::vector<int> rank_;  // per vehicle, -1 without priority
-  std::vector<long> push_plans_;  // per vehicle: its plan count right after it adopted its last push (-1: none)
+  std::vector<long> push_plans_;
+  // priority_release: per vehicle, the last_progress its local clock belongs to (NaN: none), its shortest distance to
+  // go since (cells) and when that was last shortened (s).
+  std::vector<double> local_of_;
+  std::vector<int> local_best_;
+  std::vector<double> local_since_;
+  std::vector<char> driving_back_;  // per vehicle: its plan count right after it adopted its last push (-1: none)
 };
 
 }  // namespace hw

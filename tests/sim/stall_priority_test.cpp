@@ -286,4 +286,37 @@ TEST(StallPriorityKiva, GridlocksOpenWithoutItAreClearedWithIt) {
   }
 }
 
+TEST(StallPriority, ReleaseAVehicleDrivingBackGetsNoPriorityUntilItStandsAgain) {
+  Fixture f(kCorridor);
+  f.opt.priority_release = 2.0;
+  f.w.time = 100.0;
+  f.w.vehicles[0].last_progress = 70.0;  // 30 s without progress: bound east to [6, 1] from [0, 1]
+  f.w.vehicles[0].best_distance = 1;
+  f.w.vehicles[1].last_progress = 80.0;  // 20 s
+  f.w.vehicles[2].last_progress = 100.0;
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
+  // Vehicle 0 drives one cell closer (5 cells to go, still not its best of 1): passed over for 2 s.
+  f.w.time = 101.0;
+  f.w.states[0].x = cell_centre(1);
+  p.update(f.m, f.w, 10.0);
+  EXPECT_TRUE(p.driving_back(0));
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{1}));
+  f.w.time = 102.9;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{1}));
+  // Standing 2 s since: priority again, oldest first.
+  f.w.time = 103.0;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_FALSE(p.driving_back(0));
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
+  // Off (0): nobody is passed over.
+  f.opt.priority_release = 0.0;
+  StallPriority q;
+  f.w.states[0].x = cell_centre(2);
+  q.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(q.order().begin(), q.order().end()), (std::vector<int>{0, 1}));
+}
+
 }  // namespace hw

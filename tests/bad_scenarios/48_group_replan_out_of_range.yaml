@@ -1,0 +1,5 @@
+grid: {size: 10}
+vehicles: {count: 3}
+planner:
+  name: aha
+  aha: {group_replan: 2}

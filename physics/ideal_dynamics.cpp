@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "src/core/bang_bang.hpp"
+#include "src/core/bang_bang_step.hpp"
 
 namespace hw {
 
@@ -109,7 +109,7 @@ void ideal_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, 
       const double pos = along_x ? s.x : s.y;
       const double tgt = along_x ? goal.x : goal.y;
       Phase1D p{goal.sign * grid.ahead(pos, tgt, goal.sign), s.v};
-      double moved = bang_bang_advance(p, ax, dt);
+      double moved = bang_bang_advance_inline(p, ax, dt);
       const bool weak = limit_braking(s.v, goal.brake_fraction, lim, dt, p, moved);
       if (along_x) {
         s.x = grid.wrap_coord(s.x + moved);
@@ -130,7 +130,7 @@ void ideal_advance(const Grid& grid, const Limits& lim, const MotionGoal& goal, 
       }
       const Axis1D ax{lim.omega_max, lim.alpha_max};
       Phase1D p{goal.theta - s.theta, s.omega};
-      s.theta += bang_bang_advance(p, ax, dt);
+      s.theta += bang_bang_advance_inline(p, ax, dt);
       if (p.e == 0.0 && p.v == 0.0) s.theta = goal.theta;
       s.omega = p.v;
       s.v = 0.0;

@@ -10,11 +10,15 @@ StateTable::StateTable() : small_(kInitialSlots) {
   clear();
 }
 
-void StateTable::clear() {
+void StateTable::empty_small() {
   if (slots_ == small_.data()) {
     for (std::uint32_t k : used_) small_[k].index = -1;
   }
   used_.clear();
+}
+
+void StateTable::clear() {
+  empty_small();
   states_.clear();
   slots_ = small_.data();
   mask_ = small_.size() - 1;
@@ -34,10 +38,8 @@ void StateTable::grow() {
     while (next[j].index >= 0) j = (j + 1) & mask_;
     next[j] = old[k];
   }
-  if (old == small_.data()) {  // leave small_ empty for the next search
-    for (std::uint32_t k : used_) small_[k].index = -1;
-  }
-  used_.clear();  // slots of big_ are never emptied one by one: big_ is rebuilt at the next growth
+  empty_small();  // leave small_ empty for the next search; big_'s slots are never emptied one by one (it is
+                  // rebuilt at the next growth)
   big_.swap(next);  // `next` now holds the old big_ (or nothing) and is freed; small_ is left as it was
   slots_ = big_.data();
 }

@@ -72,6 +72,7 @@ class StateTable {
     return static_cast<std::size_t>((static_cast<std::uint32_t>(id) * 2654435769u) >> shift_) & mask_;
   }
   void grow();
+  void empty_small();  // empties the slots of small_ this search filled (if it still uses small_); forgets used_
 
   std::vector<Slot> small_;             // the initial slots, kept from search to search (they stay in cache)
   std::vector<Slot> big_;               // a search that outgrew small_ moves here (rebuilt at each growth)

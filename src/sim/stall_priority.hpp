@@ -97,13 +97,13 @@ class StallPriority {
   std::vector<int> order_;
   std::vector<std::vector<int>> paths_;  // per rank: recorded path cells
   std::vector<int> rank_;  // per vehicle, -1 without priority
-  std::vector<long> push_plans_;
+  std::vector<long> push_plans_;  // per vehicle: its plan count right after it adopted its last push (-1: none)
   // priority_release: per vehicle, the last_progress its local clock belongs to (NaN: none), its shortest distance to
   // go since (cells) and when that was last shortened (s).
   std::vector<double> local_of_;
   std::vector<int> local_best_;
   std::vector<double> local_since_;
-  std::vector<char> driving_back_;  // per vehicle: its plan count right after it adopted its last push (-1: none)
+  std::vector<char> driving_back_;  // per vehicle: 1 while it is driving back (passed over for priority)
 };
 
 }  // namespace hw

@@ -45,30 +45,7 @@ planner: {name: aha}
 duration: 10
 )";
 
-struct Fixture {
-  Scenario sc;
-  Grid grid;
-  PlannerOptions opt;
-  SimModel m;
-  WorldState w;
-  explicit Fixture(const char* yaml)
-      : sc(parse_scenario(yaml, "<test>", planner_catalog(), {})),
-        grid(sc.make_grid()),
-        m{sc, grid, opt},
-        w(grid, sc.vehicle_count) {
-    std::vector<int> cells;
-    for (int v = 0; v < sc.vehicle_count; ++v) {
-      const Cell c = sc.vehicles[v].start;
-      w.states[v] = {cell_centre(c.i), cell_centre(c.j), 0.0, 0.0, 0.0};
-      w.vehicles[v].has_target = true;
-      w.vehicles[v].target = sc.vehicles[v].targets[0];
-      const int k = grid.index(c);
-      w.hub.request(v, std::span<const int>(&k, 1));
-      cells.push_back(k);
-    }
-    w.hub.set_occupants(cells);
-  }
-};
+using Fixture = test::StandingFleet;
 
 // Cells of trajectory tr at time t (while it drives from one cell to the next it is in both); at its end it counts
 // as standing there for a final hold of 2 s (a member at its target gets a new one and plans again).

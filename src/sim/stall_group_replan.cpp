@@ -264,16 +264,15 @@ bool search_group(const SimModel& m, const WorldState& w, const std::vector<int>
   return false;
 }
 
-int StallGroupReplan::plan_round(const SimModel& m, const WorldState& w, const StallPriority& prio,
+int StallGroupReplan::plan_round(const SimModel& m, WorldState& w, const StallPriority& prio,
                                  const std::function<void(const GroupPlan&)>& adopt) {
   int adopted = 0;
   const int n = m.sc.vehicle_count;
-  if (static_cast<int>(seeded_at_.size()) != n) seeded_at_.assign(n, -kInf);
   std::vector<std::pair<double, int>> seeds;
   for (int v = 0; v < n; ++v) {
     const VehicleRuntime& r = w.vehicles[v];
     if (r.active && r.has_target && w.time - r.last_progress >= kGroupAfter &&
-        w.time - seeded_at_[v] >= kGroupCooldown && group_member_ok(w, prio, v))
+        w.time - r.group_seeded_at >= kGroupCooldown && group_member_ok(w, prio, v))
       seeds.push_back({r.last_progress, v});
   }
   std::sort(seeds.begin(), seeds.end());  // oldest first, then by index
@@ -281,7 +280,7 @@ int StallGroupReplan::plan_round(const SimModel& m, const WorldState& w, const S
   for (const auto& [since, v] : seeds) {
     if (adopted >= kGroupsPerRound) break;
     if (std::find(used.begin(), used.end(), v) != used.end() || !group_member_ok(w, prio, v)) continue;
-    seeded_at_[v] = w.time;
+    w.vehicles[v].group_seeded_at = w.time;
     std::vector<int> members = collect_group(m, w, prio, v);
     members.erase(std::remove_if(members.begin() + 1, members.end(),
                                  [&](int q) { return std::find(used.begin(), used.end(), q) != used.end(); }),

@@ -66,7 +66,7 @@ class StallGroupReplan {
   /// Searches the joint plans of this round (at most kGroupsPerRound groups, no vehicle in two) and hands each one
   /// to `adopt` as soon as it is found (which publishes and reserves it, so the next group's search sees it); records
   /// the seeds tried. Returns the groups adopted.
-  int plan_round(const SimModel& m, const WorldState& w, const StallPriority& prio,
+  int plan_round(const SimModel& m, WorldState& w, const StallPriority& prio,
                  const std::function<void(const GroupPlan&)>& adopt);
   /// Groups searched so far (each one a search, adopted or not).
   long searched() const { return searched_; }
@@ -77,7 +77,6 @@ class StallGroupReplan {
 
  private:
   long searched_ = 0, adopted_ = 0, members_ = 0;
-  std::vector<double> seeded_at_;  // per vehicle: when it last seeded a group, s (-inf: never)
 };
 
 }  // namespace hw

@@ -34,33 +34,27 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
   rank_.assign(n, -1);
   order_.clear();
   const double release = m.opt.priority_release;
-  if (release > 0.0 && static_cast<int>(local_of_.size()) != n) {
-    local_of_.assign(n, std::nan(""));
-    local_best_.assign(n, 0);
-    local_since_.assign(n, 0.0);
-    driving_back_.assign(n, 0);
-  }
   if (after > 0.0) {
     std::vector<std::pair<double, int>> old;
     for (int v = 0; v < n; ++v) {
-      const VehicleRuntime& r = w.vehicles[v];
+      VehicleRuntime& r = w.vehicles[v];
       if (!(r.active && r.has_target && w.time - r.last_progress >= after)) {
-        if (release > 0.0) driving_back_[v] = 0;
+        if (release > 0.0) r.driving_back = false;
         continue;
       }
       if (release > 0.0) {
         const VehicleState& s = w.states[v];
         const int d = distance_to_go(m.grid, m.grid.cell_at(s.x, s.y), r.target);
-        if (!(local_of_[v] == r.last_progress)) {  // a new wait: its local clock starts where the wait began
-          local_of_[v] = r.last_progress;
-          local_best_[v] = d;
-          local_since_[v] = r.last_progress;
-        } else if (d < local_best_[v]) {
-          local_best_[v] = d;
-          local_since_[v] = w.time;
+        if (!(r.release_wait_of == r.last_progress)) {  // a new wait: its local clock starts where the wait began
+          r.release_wait_of = r.last_progress;
+          r.release_best = d;
+          r.release_since = r.last_progress;
+        } else if (d < r.release_best) {
+          r.release_best = d;
+          r.release_since = w.time;
         }
-        driving_back_[v] = w.time - local_since_[v] < release ? 1 : 0;
-        if (driving_back_[v]) continue;  // driving back toward its target: not stuck, no priority
+        r.driving_back = w.time - r.release_since < release;
+        if (r.driving_back) continue;  // driving back toward its target: not stuck, no priority
       }
       old.push_back({r.last_progress, v});
     }
@@ -75,8 +69,8 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
     if (rank_[v] < 0) w.vehicles[v].priority_planned = false;
 }
 
-bool StallPriority::driving_back(int v) const {
-  return v >= 0 && v < static_cast<int>(driving_back_.size()) && driving_back_[v] != 0;
+bool StallPriority::driving_back(const WorldState& w, int v) const {
+  return v >= 0 && v < static_cast<int>(w.vehicles.size()) && w.vehicles[v].driving_back;
 }
 
 int StallPriority::rank(int v) const { return v >= 0 && v < static_cast<int>(rank_.size()) ? rank_[v] : -1; }
@@ -118,15 +112,14 @@ bool StallPriority::pushable(const WorldState& w, int q) const {
   return w.hub.occupant(c) == q && (o < 0 || o == q);
 }
 
-void StallPriority::note_push(const WorldState& w, int v) {
-  if (push_plans_.size() != w.vehicles.size()) push_plans_.assign(w.vehicles.size(), -1);
-  push_plans_[v] = w.vehicles[v].plans;
+void StallPriority::note_push(WorldState& w, int v) {
+  w.vehicles[v].push_plans = w.vehicles[v].plans;
 }
 
 bool StallPriority::pushing(const WorldState& w, int v) const {
-  if (v < 0 || v >= static_cast<int>(push_plans_.size()) || push_plans_[v] < 0) return false;
+  if (v < 0 || v >= static_cast<int>(w.vehicles.size())) return false;
   const VehicleRuntime& r = w.vehicles[v];
-  return r.plans == push_plans_[v] && r.mode != Mode::Idle;
+  return r.push_plans >= 0 && r.plans == r.push_plans && r.mode != Mode::Idle;
 }
 
 namespace {

@@ -59,7 +59,7 @@ class StallPriority {
   /// True if vehicle v has got closer to its target within the last m.opt.priority_release s, counted from its
   /// distance to go when it went `after` s without progress (the run's own best is not reached yet); updated by
   /// update(). Always false with priority_release 0.
-  bool driving_back(int v) const;
+  bool driving_back(const WorldState& w, int v) const;
   /// Records the cells (dense) each priority vehicle's published trajectory passes from now to kYieldWindow
   /// ahead, in order, each once (call after the priority vehicles have planned).
   void record_paths(const SimModel& m, const WorldState& w);
@@ -78,7 +78,7 @@ class StallPriority {
   /// only vehicle in and holding its cell, and not still carrying out an earlier push (pushing).
   bool pushable(const WorldState& w, int q) const;
   /// Records that vehicle v has just adopted its part of a push (call after adopt_plan).
-  void note_push(const WorldState& w, int v);
+  void note_push(WorldState& w, int v);
   /// True while vehicle v carries out the push it adopted last: it has not planned since and is not idle.
   bool pushing(const WorldState& w, int v) const;
   /// The priority vehicles, highest first.
@@ -97,13 +97,6 @@ class StallPriority {
   std::vector<int> order_;
   std::vector<std::vector<int>> paths_;  // per rank: recorded path cells
   std::vector<int> rank_;  // per vehicle, -1 without priority
-  std::vector<long> push_plans_;  // per vehicle: its plan count right after it adopted its last push (-1: none)
-  // priority_release: per vehicle, the last_progress its local clock belongs to (NaN: none), its shortest distance to
-  // go since (cells) and when that was last shortened (s).
-  std::vector<double> local_of_;
-  std::vector<int> local_best_;
-  std::vector<double> local_since_;
-  std::vector<char> driving_back_;  // per vehicle: 1 while it is driving back (passed over for priority)
 };
 
 }  // namespace hw

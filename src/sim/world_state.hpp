@@ -62,6 +62,14 @@ struct VehicleRuntime {
   int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1
   bool priority_planned = false; ///< stall priority: has planned with priority since it last got priority
   double yield_after = 0.0;     ///< stall priority: earliest time of its next re-plan to yield to a priority vehicle, s
+  long push_plans = -1;         ///< stall priority: its plan count right after it adopted its last push (-1: none)
+  /// `priority_release`: the last_progress its local clock belongs to (NaN: none), s
+  double release_wait_of = std::numeric_limits<double>::quiet_NaN();
+  int release_best = 0;         ///< `priority_release`: shortest distance to go on that clock, cells
+  double release_since = 0.0;   ///< `priority_release`: when that distance was last shortened, s
+  bool driving_back = false;    ///< `priority_release`: got closer within priority_release s: passed over for priority
+  /// `group_replan`: when it last seeded a group, s (-infinity: never)
+  double group_seeded_at = -std::numeric_limits<double>::infinity();
 };
 
 /// A group of vehicles that made no progress for `monitor.stall_after` seconds.

@@ -280,7 +280,7 @@ TEST(StallPriority, ReleaseAVehicleDrivingBackGetsNoPriorityUntilItStandsAgain) 
   f.w.time = 101.0;
   f.w.states[0].x = cell_centre(1);
   p.update(f.m, f.w, 10.0);
-  EXPECT_TRUE(p.driving_back(0));
+  EXPECT_TRUE(p.driving_back(f.w, 0));
   EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{1}));
   f.w.time = 102.9;
   p.update(f.m, f.w, 10.0);
@@ -288,7 +288,7 @@ TEST(StallPriority, ReleaseAVehicleDrivingBackGetsNoPriorityUntilItStandsAgain) 
   // Standing 2 s since: priority again, oldest first.
   f.w.time = 103.0;
   p.update(f.m, f.w, 10.0);
-  EXPECT_FALSE(p.driving_back(0));
+  EXPECT_FALSE(p.driving_back(f.w, 0));
   EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
   // Off (0): nobody is passed over.
   f.opt.priority_release = 0.0;

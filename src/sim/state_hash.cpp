@@ -58,6 +58,12 @@ void add_runtime(StateHasher& h, const VehicleRuntime& r) {
   h.add(r.stall_event);
   h.add(r.priority_planned);
   h.add(r.yield_after);
+  h.add(static_cast<std::uint64_t>(r.push_plans));
+  h.add(r.release_wait_of);
+  h.add(r.release_best);
+  h.add(r.release_since);
+  h.add(r.driving_back);
+  h.add(r.group_seeded_at);
 }
 
 // The space-time index in its stored order: a cell lists its stays in publish order, which depends on the history

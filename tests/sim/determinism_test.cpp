@@ -74,18 +74,18 @@ struct Recorded {
 
 // Recorded final-state hashes of kFaultyFleet (see the file comment for re-recording).
 constexpr Recorded kFleetHashes[] = {
-    {"astar", "ideal", 0x152dd2343276d4f9ull},
-    {"astar", "box2d", 0x5543bee34b813ea8ull},
-    {"myopic", "ideal", 0x7b54a622c83c3fa9ull},
-    {"myopic", "box2d", 0x7a1c057a3b0ab82aull},
-    {"rba", "ideal", 0x6bc60223928c3461ull},
-    {"rba", "box2d", 0x74b533f8271e502aull},
-    {"fha", "ideal", 0x3267408626c8a805ull},
-    {"fha", "box2d", 0x5c2ed7fc0d1ec50full},
-    {"aha", "ideal", 0x3b220a3ea7b8f74aull},
-    {"aha", "box2d", 0x8f43a2bcbc1a8f25ull},
-    {"whca", "ideal", 0xfc1725baee1a6cb6ull},
-    {"whca", "box2d", 0xe740fbcadb825332ull},
+    {"astar", "ideal", 0xf6f99ee06f98678full},
+    {"astar", "box2d", 0x7a04d6509be8e258ull},
+    {"myopic", "ideal", 0x8759fb7904f9c7b1ull},
+    {"myopic", "box2d", 0x5af6ea2df9c7c2b6ull},
+    {"rba", "ideal", 0x8997e8758b006155ull},
+    {"rba", "box2d", 0x4534f11c21371adaull},
+    {"fha", "ideal", 0x9cde53b4d7599cddull},
+    {"fha", "box2d", 0xc80f998f6f005d73ull},
+    {"aha", "ideal", 0xcf0084c2b7d60512ull},
+    {"aha", "box2d", 0xbc90ec3d5d307885ull},
+    {"whca", "ideal", 0x69f0e182f5baa72eull},
+    {"whca", "box2d", 0xb71e98e5c2094d34ull},
 };
 
 struct FleetRun {
@@ -136,8 +136,10 @@ TEST(Determinism, FinalStateHashesToTheRecordedValue) {
   // change: the old subset of fields still hashes to the old value 0xac0de551324294c0), and again when it grew to
   // cover the space-time index in its stored order, and again when it grew to cover Hub::silent_since and the
   // inactive_every cycle state (the run itself did not change), and again when it grew to cover the stall-priority
-  // fields of VehicleRuntime (priority_planned, yield_after).
-  constexpr std::uint64_t kRecorded = 0xa0acd2f2a3f556dfull;
+  // fields of VehicleRuntime (priority_planned, yield_after), and again when the stall-priority push marks, the
+  // priority-release clocks and the group re-plan's seed times moved into VehicleRuntime and were hashed (the run
+  // did not change: before they were hashed every recorded value still held).
+  constexpr std::uint64_t kRecorded = 0xcc7d9b133365fecdull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: %s\n", hex(h).c_str());
   EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
@@ -164,10 +166,11 @@ const std::string kKiva = std::string(HIGHWAYS_SOURCE_DIR) + "/scenarios/warehou
 constexpr double kKivaSeconds = 20.0;
 
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds (20 s: with the lane prior
-// the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2.
+// the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2, and when
+// the stall fields moved into VehicleRuntime were hashed.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0xcc1b426dc53b9845ull},
-    {"aha", "box2d", 0xf7dd3a7d46ab2706ull},
+    {"aha", "ideal", 0x69f9982a2b81c733ull},
+    {"aha", "box2d", 0xbf6d75a840940d12ull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

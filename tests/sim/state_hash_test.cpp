@@ -60,6 +60,23 @@ TEST(StateHash, SeesTheFaultStream) {
   EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
 }
 
+TEST(StateHash, SeesEachStallField) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  const std::uint64_t h = state_hash(*sim);
+  auto changed = [&](auto&& edit) {
+    WorldState w = sim->world();
+    edit(w.vehicles[3]);
+    return state_hash(w, sim->dynamics()) != h;
+  };
+  EXPECT_TRUE(changed([](VehicleRuntime& r) { r.push_plans = r.plans; }));
+  EXPECT_TRUE(changed([](VehicleRuntime& r) { r.release_wait_of = 1.0; }));
+  EXPECT_TRUE(changed([](VehicleRuntime& r) { r.release_best += 1; }));
+  EXPECT_TRUE(changed([](VehicleRuntime& r) { r.release_since += 0.5; }));
+  EXPECT_TRUE(changed([](VehicleRuntime& r) { r.driving_back = !r.driving_back; }));
+  EXPECT_TRUE(changed([](VehicleRuntime& r) { r.group_seeded_at = 2.0; }));
+}
+
 TEST(StateHash, SeesOneCongestionLevel) {
   auto sim = test::sim_from_yaml(kFleet);
   sim->run_until(3.0);

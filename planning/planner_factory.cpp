@@ -28,6 +28,21 @@ const std::vector<ParamSpec>& shared_specs() {
   return specs;
 }
 
+// The stall-priority keys of the planners that take them (aha, whca), after their own keys.
+std::vector<ParamSpec> with_stall_specs(std::vector<ParamSpec> specs) {
+  specs.insert(specs.end(), {
+      {"priority_after", 10.0, 0.0, 1e6,
+       "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
+      {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
+       "stall priority: at most this many vehicles hold priority at once (the oldest)"},
+      {"priority_release", 0.0, 0.0, 1e6,
+       "stall priority: a vehicle that got closer to its target within this long (not yet its best) gets none, s (0: off)"},
+      {"group_replan", 0.0, 0.0, 1.0,
+       "joint windowed re-plan of the vehicles around a vehicle stuck 20 s (unit time only): on (1/true) or off (0/false)"},
+  });
+  return specs;
+}
+
 const std::vector<ParamSpec>& own_specs(const std::string& name) {
   static const std::vector<ParamSpec> none;
   static const std::vector<ParamSpec> myopic = {
@@ -37,7 +52,7 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"delta", 6.0, 0.0, 1e6, "delta-hat: cost of entering a cell in another vehicle's reserved area, s"},
       {"horizon", 3.0, 0.0, kInf, "e-hat: reserved cells count only within this Manhattan distance of the start, cells"},
   };
-  static const std::vector<ParamSpec> aha = {
+  static const std::vector<ParamSpec> aha = with_stall_specs({
       {"delta_h", 8.0, 0.0, 1e6, "cost of a predicted head-to-head encounter, s"},
       {"delta_s", 4.0, 0.0, 1e6, "cost of a predicted head-to-side encounter (perpendicular crossing), s"},
       {"delta_block", 4.0, 0.0, 1e6, "cost of a predicted encounter with a vehicle standing, waiting or turning (or doing so oneself), s"},
@@ -51,18 +66,10 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
        "lane prior: extra cost of a move against the one-way lane FHA would use in that cell, s (0: off)"},
       {"lane_cost_rows", -1.0, -1.0, 1e6,
        "lane prior on moves along a row (E/W) against the lane, s (-1: lane_cost; 0: rows two-way, columns only)"},
-      {"priority_after", 10.0, 0.0, 1e6,
-       "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
-      {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
-       "stall priority: at most this many vehicles hold priority at once (the oldest)"},
-      {"priority_release", 0.0, 0.0, 1e6,
-       "stall priority: a vehicle that got closer to its target within this long (not yet its best) gets none, s (0: off)"},
-      {"group_replan", 0.0, 0.0, 1.0,
-       "joint windowed re-plan of the vehicles around a vehicle stuck 20 s (unit time only): on (1/true) or off (0/false)"},
-  };
+  });
   if (name == "myopic") return myopic;
   if (name == "rba" || name == "fha") return rba;
-  static const std::vector<ParamSpec> whca = {
+  static const std::vector<ParamSpec> whca = with_stall_specs({
       {"window", 30.0, 0.0, 1000.0, "W: other vehicles' trajectories are hard constraints this far ahead, s"},
       {"period", 0.0, 0.0, 1e6, "re-plan period: a plan ends at its first break point after this long, s (0: off)"},
       {"margin", 0.5, 0.0, 100.0, "stays in one cell conflict if they overlap after widening by this, s"},
@@ -70,15 +77,7 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
       {"reserved_hold", 1.0, 0.0, 1e6, "cells reserved by others at planning time count as taken this long, s"},
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound; beyond it the vehicle takes the plain shortest path"},
-      {"priority_after", 10.0, 0.0, 1e6,
-       "stall priority: a vehicle that has not got closer to its target for this long gets priority, s (0: off)"},
-      {"priority_max", static_cast<double>(kDefaultPriorityMax), 1.0, 1000.0,
-       "stall priority: at most this many vehicles hold priority at once (the oldest)"},
-      {"priority_release", 0.0, 0.0, 1e6,
-       "stall priority: a vehicle that got closer to its target within this long (not yet its best) gets none, s (0: off)"},
-      {"group_replan", 0.0, 0.0, 1.0,
-       "joint windowed re-plan of the vehicles around a vehicle stuck 20 s (unit time only): on (1/true) or off (0/false)"},
-  };
+  });
   if (name == "aha") return aha;
   if (name == "whca") return whca;
   return none;

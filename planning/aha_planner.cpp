@@ -58,6 +58,7 @@ struct Encounters {
   const Limits* lim = nullptr;          // for the yield test (set when yield_to is not empty)
   YieldTest yield = {};
   const FhaLanes* lanes = nullptr;  // lane prior (lane_cost), null when off or for a priority plan
+  const PassageMap* passages = nullptr;  // passage rule (passage_rule), null when off or for a priority plan
   // A hard constraint (stall priority): a step meeting a vehicle yielded to.
   double yield_cost(const StepQuery& q) const {
     return !yield_to.empty() && yield_conflict(hub, yield_to, *lim, yield, self, now, q) ? kYieldBlocked : 0.0;
@@ -93,6 +94,7 @@ struct Encounters {
     double c = congestion_cost(hub, q.to, q.d);
     // A move against the lane (Rot and Wait never are); along a row priced by lane_cost_rows (resolved, >= 0).
     if (lanes && !lanes->allows(q.from, q.d)) c += is_horizontal(move_dir(q.d)) ? p.lane_cost_rows : p.lane_cost;
+    if (passages && passage_conflict(hub, *passages, *lim, p.passage_rule, p.horizon, self, now, q)) c += kPassageBlocked;
     if (scale > 0.0 && q.t_from <= p.horizon) {
       const auto st = near(q.from);
       c += scale * encounter_sum(row(q.d, q.d_in), st.begin(), st.end(), (now + q.t_from) - p.time_tol,
@@ -193,6 +195,7 @@ PlanResult AhaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   Encounters pol{hub, p_, prices_.data(), req.vehicle, req.now, scale, &scratch_, req.yield_to, &req.limits,
                  YieldTest{p_.horizon, p_.time_tol, p_.final_hold, hub.grid().index(req.start.cell)}};
   if (lane_rule_ && !req.priority) pol.lanes = &lanes_.get(hub.grid(), *lane_rule_);  // priority: shortest way
+  if (p_.passage_rule > 0.0 && !req.priority) pol.passages = &passages_.get(hub.grid());
   engine_.search(hub.grid(), req.limits, spec, pol, result_);
   return to_plan_result(hub.grid(), req, result_);
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planning/fha_lanes.hpp"
+#include "planning/passage_rule.hpp"
 #include "planning/search_engine.hpp"
 #include "src/core/planner.hpp"
 
@@ -26,6 +27,9 @@ struct AhaParams {
   double lane_cost = 0.0;      ///< lane prior: extra cost of a move against the one-way lane FHA would use there, s (0: off)
   double lane_cost_rows = -1.0; ///< lane prior on moves along a row (E/W): their extra cost against the lane, s
                                 ///< (< 0: lane_cost, as for N/S moves; 0: rows two-way, only the columns' lanes priced)
+  double passage_rule = 0.0;    ///< admission rule of one-cell passages: a step into a passage run that another
+                                ///< vehicle's trajectory uses against it within this long costs kPassageBlocked, s
+                                ///< (0: off; planning/passage_rule.hpp)
 };
 
 /// "aha": time-augmented A* with encounter costs delta_h / delta_s / delta_block / delta_0.
@@ -63,6 +67,7 @@ class AhaPlanner final : public Planner {
   std::array<double, kNumDecisions * kNumDecisions * kNumDecisions> prices_{};
   std::optional<LaneRule> lane_rule_;  // lanes priced by lane_cost, none when it is 0
   LaneCache lanes_;
+  PassageCache passages_;  // one-cell passages of the hub's grid (passage_rule > 0)
   SearchEngine engine_;
   SearchResult result_;
   Scratch scratch_;

@@ -66,6 +66,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
        "lane prior: extra cost of a move against the one-way lane FHA would use in that cell, s (0: off)"},
       {"lane_cost_rows", -1.0, -1.0, 1e6,
        "lane prior on moves along a row (E/W) against the lane, s (-1: lane_cost; 0: rows two-way, columns only)"},
+      {"passage_rule", 0.0, 0.0, 1000.0,
+       "one-cell passages: do not enter one another vehicle's plan uses the other way within this long, s (0: off)"},
   });
   if (name == "myopic") return myopic;
   if (name == "rba" || name == "fha") return rba;
@@ -77,6 +79,8 @@ const std::vector<ParamSpec>& own_specs(const std::string& name) {
       {"final_hold", 2.0, 0.0, 1e6, "how long a vehicle at the end of its trajectory is assumed to stay, s"},
       {"reserved_hold", 1.0, 0.0, 1e6, "cells reserved by others at planning time count as taken this long, s"},
       {"max_expansions", 20000.0, 100.0, 1e9, "search bound; beyond it the vehicle takes the plain shortest path"},
+      {"passage_rule", 0.0, 0.0, 1000.0,
+       "one-cell passages: do not enter one another vehicle's plan uses the other way within this long, s (0: off)"},
   });
   if (name == "aha") return aha;
   if (name == "whca") return whca;
@@ -189,6 +193,7 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
     a.max_expansions = static_cast<long>(get("max_expansions"));
     a.lane_cost = get("lane_cost");
     a.lane_cost_rows = get("lane_cost_rows");
+    a.passage_rule = get("passage_rule");
     if (a.lane_cost <= 0.0 && a.lane_cost_rows <= 0.0) return std::make_unique<AhaPlanner>(a);
     // The lanes FHA would use here; a soft prior need not keep every target reachable, so a floor no layout
     // serves still gets the map's aisles.
@@ -205,6 +210,7 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
     w.final_hold = get("final_hold");
     w.reserved_hold = get("reserved_hold");
     w.max_expansions = static_cast<long>(get("max_expansions"));
+    w.passage_rule = get("passage_rule");
     return std::make_unique<WhcaPlanner>(w);
   }
   return std::make_unique<AStarPlanner>();

@@ -22,12 +22,14 @@ struct Constraints {
   std::span<const int> yield_to = {};  // stall priority: vehicles whose stays are hard constraints above all others
   bool priority = false;               // stall priority: the others (not in yield_to) are ignored
   int start = -1;                      // start cell (dense), for the yield test's grace
+  const PassageMap* passages = nullptr;  // passage rule (passage_rule), null when off
   bool admit(int, int, Decision) const { return true; }
   double penalty(const StepQuery& q) const {
     double c = congestion_cost(hub, q.to, q.d);
     if (!yield_to.empty() && yield_conflict(hub, yield_to, lim, YieldTest{p.window, p.margin, p.final_hold, start}, self, now, q))
       c += kYieldBlocked;
     if (priority) return c;
+    if (passages && passage_conflict(hub, *passages, lim, p.passage_rule, p.window, self, now, q)) c += kPassageBlocked;
     bool hit = whca_conflict(hub, p, lim, self, now, q);
     if (!hit && is_move(q.d)) {
       // The cell being left stays occupied until the centre of the next one is reached (from rest: plus the
@@ -92,7 +94,9 @@ PlanResult WhcaPlanner::plan(const PlanRequest& req, const Hub& hub) {
   spec.horizon = p_.window;
   spec.max_expansions = p_.max_expansions;
   fell_back_ = false;
-  engine_.search(grid, req.limits, spec, Constraints{hub, p_, req.limits, req.vehicle, req.now, req.yield_to, req.priority, grid.index(req.start.cell)}, result_);
+  Constraints cons{hub, p_, req.limits, req.vehicle, req.now, req.yield_to, req.priority, grid.index(req.start.cell)};
+  if (p_.passage_rule > 0.0 && !req.priority) cons.passages = &passages_.get(grid);
+  engine_.search(grid, req.limits, spec, cons, result_);
   long expanded = 0;  // nodes of a windowed search that was given up
   if (result_.found && result_.cost >= kBlocked) {
     // Boxed in within the window (e.g. by paths planned before it through its own cell): keep the path with the

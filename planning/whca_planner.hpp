@@ -2,6 +2,7 @@
 /// \file WHCA* (windowed hierarchical cooperative A*, Silver 2005): each vehicle, in hub order, plans a space-time
 /// path that treats the other vehicles' published trajectories as hard constraints within a window W and ignores
 /// them beyond it, with a true-distance heuristic; it re-plans at the first break point after the re-plan period.
+#include "planning/passage_rule.hpp"
 #include "planning/search_engine.hpp"
 #include "src/core/planner.hpp"
 
@@ -16,6 +17,9 @@ struct WhcaParams {
   double final_hold = 2.0;      ///< a vehicle at the end of its trajectory is assumed to stay this long, s
   double reserved_hold = 1.0;   ///< cells reserved by others at planning time count as taken this long, s
   long max_expansions = 20000;  ///< search bound; beyond it the vehicle takes the plain shortest path
+  double passage_rule = 0.0;    ///< admission rule of one-cell passages: a step into a passage run that another
+                                ///< vehicle's trajectory uses against it within this long costs kPassageBlocked, s
+                                ///< (0: off; planning/passage_rule.hpp)
 };
 
 /// "whca": windowed cooperative space-time A* with reservation-table (published trajectory) constraints.
@@ -38,6 +42,7 @@ class WhcaPlanner final : public Planner {
   WhcaParams p_;
   SearchEngine engine_;
   SearchResult result_;
+  PassageCache passages_;  // one-cell passages of the hub's grid (passage_rule > 0)
   long fallbacks_ = 0;
   bool fell_back_ = false;
   long boxed_ = 0;

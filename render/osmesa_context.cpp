@@ -1,6 +1,6 @@
 #include "render/osmesa_context.hpp"
 
-#include <GL/osmesa.h>
+#include "render/gl_api.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -14,23 +14,23 @@ struct OsmesaContext::Impl {
 OsmesaContext::OsmesaContext(int width, int height)
     : impl_(std::make_unique<Impl>()), buffer_(static_cast<std::size_t>(width) * height * 4), width_(width),
       height_(height) {
-  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  impl_->ctx = gl_api().CreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (!impl_->ctx) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
   make_current();
 }
 
 OsmesaContext::~OsmesaContext() {
-  if (impl_->ctx) OSMesaDestroyContext(impl_->ctx);
+  if (impl_->ctx) gl_api().DestroyContext(impl_->ctx);
 }
 
 void OsmesaContext::make_current(std::uint8_t* target) {
   std::uint8_t* buf = target ? target : buffer_.data();
-  if (OSMesaGetCurrentContext() == impl_->ctx && bound_ == buf) return;  // re-binding every frame is expensive
+  if (gl_api().GetCurrentContext() == impl_->ctx && bound_ == buf) return;  // re-binding every frame is expensive
   bound_ = buf;
-  if (!OSMesaMakeCurrent(impl_->ctx, buf, GL_UNSIGNED_BYTE, width_, height_))
+  if (!gl_api().MakeCurrent(impl_->ctx, buf, GL_UNSIGNED_BYTE, width_, height_))
     throw std::runtime_error("OSMesa: cannot make the context current (" + std::to_string(width_) + "x" +
                              std::to_string(height_) + ")");
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top row of the picture
+  gl_api().PixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top row of the picture
 }
 
 }  // namespace hw

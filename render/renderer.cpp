@@ -1,13 +1,12 @@
 #include "render/renderer.hpp"
 
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "render/gl_api.hpp"
 #include "render/text.hpp"
 
 namespace hw {
@@ -326,40 +325,42 @@ void Renderer::build(const SceneView& view, const FrameLayout& l) {
 
 void Renderer::flush(const std::vector<Vertex>& v, std::size_t first, std::size_t last) {
   if (last <= first) return;
-  glVertexPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].x);
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v[0].r);
-  glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(last - first));
+  const GlApi& gl = gl_api();
+  gl.VertexPointer(2, GL_FLOAT, sizeof(Vertex), &v[0].x);
+  gl.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v[0].r);
+  gl.DrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(last - first));
 }
 
 const Image& Renderer::draw(const SceneView& view) {
   const FrameLayout l = layout(view);
   build(view, l);
   ctx_.make_current(image_.rgba.data());
-  glViewport(0, 0, width_, height_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width_, height_, 0, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glClearColor(kBackground.r / 255.f, kBackground.g / 255.f, kBackground.b / 255.f, 1.f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
+  const GlApi& gl = gl_api();
+  gl.Viewport(0, 0, width_, height_);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Ortho(0, width_, height_, 0, -1, 1);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  gl.Disable(GL_DEPTH_TEST);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.ClearColor(kBackground.r / 255.f, kBackground.g / 255.f, kBackground.b / 255.f, 1.f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.EnableClientState(GL_COLOR_ARRAY);
   // Clip world geometry (and its wrapped copies) to the grid square; GL window y grows upwards.
   const int sw = static_cast<int>(std::lround(l.cell * l.grid_w)), sh = static_cast<int>(std::lround(l.cell * l.grid_h));
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(static_cast<GLint>(l.x0), static_cast<GLint>(height_ - (l.y0 + sh)), sw, sh);
-  glDisable(GL_BLEND);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(static_cast<GLint>(l.x0), static_cast<GLint>(height_ - (l.y0 + sh)), sw, sh);
+  gl.Disable(GL_BLEND);
   flush(world_, 0, split_);
-  glEnable(GL_BLEND);
+  gl.Enable(GL_BLEND);
   flush(world_, split_, split2_);
-  glDisable(GL_BLEND);
+  gl.Disable(GL_BLEND);
   flush(world_, split2_, world_.size());
-  glDisable(GL_SCISSOR_TEST);
+  gl.Disable(GL_SCISSOR_TEST);
   flush(overlay_, 0, overlay_.size());
-  glFinish();
+  gl.Finish();
   return image_;
 }
 

@@ -73,6 +73,9 @@ int do_run(const RunArgs& a) {
   nlohmann::json j = run_json(*sim, wall);
   add_lifelong_view(j, *sim, marked.half());
   const double cpu = cpu_now() - cpu0;
+  j["cpu_time_s"] = cpu;  // the run's CPU: the loop thread's (every thread's with --threads > 1), s
+  j["cpu_realtime_factor"] = cpu > 0 ? sc.duration / cpu : 0.0;  // simulated s per CPU s of the run
+  j["process_cpu_time_s"] = process_cpu_s();  // the whole process from its start (loading, set-up, run), s
   if (sc.warmup > 0) {
     j["cpu_per_sim_s"] = sc.duration > 0 ? cpu / sc.duration : 0.0;
     apply_window(j, *sim, marked.warm(), cpu);

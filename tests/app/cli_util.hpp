@@ -33,13 +33,14 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// Runs `highways ARGS` (a shell-quoted argument string) with stdin from /dev/null.
-inline CmdResult highways(const std::string& args) {
+/// Runs `ENV highways ARGS` (ENV: shell variable assignments such as "LD_DEBUG=files", may be empty; ARGS a
+/// shell-quoted argument string) with stdin from /dev/null.
+inline CmdResult highways_env(const std::string& env, const std::string& args) {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const auto out = dir / ("hw_out_" + tag), err = dir / ("hw_err_" + tag);
-  const std::string cmd = std::string(HIGHWAYS_BINARY) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(HIGHWAYS_BINARY) + " " + args + " </dev/null >" + out.string() + " 2>" + err.string();
   const int st = std::system(cmd.c_str());
   CmdResult r;
   r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -49,6 +50,9 @@ inline CmdResult highways(const std::string& args) {
   std::filesystem::remove(err);
   return r;
 }
+
+/// Runs `highways ARGS` (a shell-quoted argument string) with stdin from /dev/null.
+inline CmdResult highways(const std::string& args) { return highways_env("", args); }
 
 /// Writes text to a file.
 inline void write(const std::filesystem::path& p, const std::string& text) {

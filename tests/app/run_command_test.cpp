@@ -31,6 +31,28 @@ TEST(RunCommand, WritesTheRunJson) {
   EXPECT_EQ(j["vehicles"], 20);
   EXPECT_DOUBLE_EQ(j["sim_time_s"].get<double>(), 30.0);
   EXPECT_NEAR(j["throughput"].get<double>(), j["missions_completed"].get<double>() / 30.0, 1e-12);
+  // CPU per simulated second, as issue 14's figures count it: the run's own, and the whole process's (which adds
+  // start-up and set-up, so it is at least the run's).
+  const double cpu = j["cpu_time_s"].get<double>();
+  ASSERT_GT(cpu, 0.0);
+  EXPECT_NEAR(j["cpu_realtime_factor"].get<double>(), 30.0 / cpu, 1e-9);
+  EXPECT_GE(j["process_cpu_time_s"].get<double>(), cpu);
+}
+
+// libOSMesa (and Mesa's LLVM behind it) is loaded only when a frame is drawn: mapping and relocating it cost about
+// 60 ms of CPU at every start of every command (render/gl_api.cpp). The dynamic loader's own log says what it loaded.
+TEST(RunCommand, RunNeverLoadsOsmesaButRenderDoes) {
+  const auto dir = test::temp_dir("lazy_gl");
+  test::write(dir / "s.yaml", kSmall);
+  const auto r = test::highways_env("LD_DEBUG=files", "run " + (dir / "s.yaml").string() + " --duration 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("libyaml-cpp"), std::string::npos) << "LD_DEBUG gave no loader log";
+  EXPECT_EQ(r.err.find("libOSMesa"), std::string::npos) << "run loaded libOSMesa";
+  const auto v = test::highways_env("LD_DEBUG=files", "render " + (dir / "s.yaml").string() +
+                                                         " --from 0 --to 0.2 --fps 5 --size 64 --out " +
+                                                         (dir / "frames").string());
+  ASSERT_EQ(v.code, 0) << v.err.substr(v.err.size() > 2000 ? v.err.size() - 2000 : 0);
+  EXPECT_NE(v.err.find("libOSMesa"), std::string::npos) << "render drew without loading libOSMesa?";
 }
 
 TEST(RunCommand, SameSeedSameJsonApartFromTiming) {
@@ -41,7 +63,9 @@ TEST(RunCommand, SameSeedSameJsonApartFromTiming) {
                                   (dir / name).string());
     EXPECT_EQ(r.code, 0) << r.err;
     auto j = nlohmann::json::parse(test::slurp(dir / name));
-    for (const char* k : {"wall_time_s", "realtime_factor", "plan_time_mean_us", "plan_time_max_us"}) j.erase(k);
+    for (const char* k : {"wall_time_s", "realtime_factor", "plan_time_mean_us", "plan_time_max_us", "cpu_time_s",
+                          "cpu_realtime_factor", "process_cpu_time_s"})
+      j.erase(k);
     return j;
   };
   const auto a = run("a.json", ""), b = run("b.json", ""), c = run("c.json", "--seed 5");

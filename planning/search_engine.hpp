@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "planning/open_heap.hpp"
 #include "planning/state_table.hpp"
 #include "src/core/discrete.hpp"
 #include "src/core/grid.hpp"
@@ -70,17 +71,12 @@ class SearchEngine {
 
  private:
   // Motion of a state: 0 at rest, 1 moving in + direction (E or N), 2 moving in - direction (W or S).
-  struct Node {
-    double f;
-    double g;
-    int id;
-  };
   void prepare_grid(const Grid& grid);
   void prepare_goal(const Grid& grid, Cell goal);
   double heuristic(int cell, int r, int m) const;
 
   StateTable table_;  // the states reached by the current search
-  std::vector<Node> heap_;
+  OpenHeap heap_;  // the open list (exact-tie order of std::push_heap / std::pop_heap on (f, g))
   std::vector<int> path_;
   // Per-grid tables (rebuilt when a grid with another id() is searched).
   std::uint64_t grid_id_ = 0;
@@ -149,14 +145,13 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
     const int b = static_cast<int>(t * inv_bucket);
     return b < buckets - 1 ? b : buckets - 1;
   };
-  auto cmp = [](const Node& a, const Node& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); };
   heap_.clear();
   const int start_cell = grid.index(spec.start.cell);
   const int goal_cell = grid.index(spec.goal);
   const int s0 = make_id(start_cell, static_cast<int>(spec.start.r), 0, 0);
   bool fresh = false;
   table_.find_or_add(s0, fresh) = {0.0, 0.0f, -1, static_cast<std::uint8_t>(Decision::Wait), false};
-  heap_.push_back({heuristic(start_cell, static_cast<int>(spec.start.r), 0), 0.0, s0});
+  heap_.push({heuristic(start_cell, static_cast<int>(spec.start.r), 0), 0.0, s0});
   int found = -1;
   long expanded = 0;
 
@@ -172,14 +167,11 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
                    int m) {
     if (!is_new && g >= n.g) return;
     n = {g, static_cast<float>(t), parent, static_cast<std::uint8_t>(d), false};
-    heap_.push_back({g + heuristic(cell, r, m), g, nid});
-    std::push_heap(heap_.begin(), heap_.end(), cmp);
+    heap_.push({g + heuristic(cell, r, m), g, nid});
   };
 
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const Node cur = heap_.back();
-    heap_.pop_back();
+    const OpenNode cur = heap_.pop();
     SearchState& cs = *table_.find(cur.id);  // valid until the first relax below (which may grow the table)
     if (cs.closed || cur.g > cs.g) continue;
     cs.closed = true;

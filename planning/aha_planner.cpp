@@ -33,15 +33,16 @@ double encounter_sum(const double* row, It b, It e, double lo, double hi) {
   int last = -1;  // stays of one vehicle in a cell are consecutive: count each vehicle once (its worst)
   double worst = 0.0;
   double sum = 0.0;
+  // Without branches on the data (most stays miss the window, unpredictably), in exact arithmetic on values >= +0.0
+  // and finite: x * 1.0 == x, x * 0.0 == +0.0, s + 0.0 == s, and max(w, +0.0) == w. A stay that misses the window
+  // leaves sum, worst and last as they are.
   for (; b != e; ++b) {
-    if (b->a_out < lo || b->a_in > hi) continue;
-    const double c = row[static_cast<int>(b->d)];
-    if (b->vehicle != last) {
-      sum += worst;
-      worst = 0.0;
-      last = b->vehicle;
-    }
-    worst = std::max(worst, c);
+    const bool hit = !(b->a_out < lo) & !(b->a_in > hi);
+    const bool next = hit & (b->vehicle != last);  // first stay of another vehicle
+    const double n = static_cast<double>(next);
+    sum += worst * n;
+    worst = std::max(worst * (1.0 - n), row[static_cast<int>(b->d)] * static_cast<double>(hit));
+    last = next ? b->vehicle : last;
   }
   return sum + worst;
 }
@@ -67,24 +68,28 @@ struct Encounters {
   // The other vehicles' stays in `cell` (index order) that can overlap some query of this plan: every query
   // window lies in [lo_min, hi_max], so the stays left out fail aha_encounter_cost's overlap test anyway.
   std::span<const AhaPlanner::NearStay> near(int cell) const {
-    AhaPlanner::Scratch& sc = *scratch;
-    if (sc.cell_gen[cell] != sc.gen) {
-      sc.cell_gen[cell] = sc.gen;
-      sc.first[cell] = static_cast<std::uint32_t>(sc.stays.size());
-      const double hub_now = hub.now();
-      for (const StayInterval& s : hub.index().stays(cell)) {
-        if (s.vehicle == self) continue;
-        double a_in = s.t_in, a_out = s.t_out;
-        if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after it was last heard from
-          a_in = std::max(a_in, std::min(hub_now, hub.silent_since(s.vehicle)));
-          a_out = a_in + p.final_hold;
-        }
-        if (a_out < sc.lo_min || a_in > sc.hi_max) continue;
-        sc.stays.push_back({a_in, a_out, s.vehicle, s.d});
-      }
-      sc.count[cell] = static_cast<std::uint32_t>(sc.stays.size()) - sc.first[cell];
-    }
+    const AhaPlanner::Scratch& sc = *scratch;
+    if (sc.cell_gen[cell] != sc.gen) fill(cell);
     return {sc.stays.data() + sc.first[cell], sc.count[cell]};
+  }
+  // Lists the stays of `cell` that near() returns (once per cell and plan; out of line, so that near()'s check of
+  // the cache inlines into the search).
+  [[gnu::noinline]] void fill(int cell) const {
+    AhaPlanner::Scratch& sc = *scratch;
+    sc.cell_gen[cell] = sc.gen;
+    sc.first[cell] = static_cast<std::uint32_t>(sc.stays.size());
+    const double hub_now = hub.now();
+    for (const StayInterval& s : hub.index().stays(cell)) {
+      if (s.vehicle == self) continue;
+      double a_in = s.t_in, a_out = s.t_out;
+      if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after it was last heard from
+        a_in = std::max(a_in, std::min(hub_now, hub.silent_since(s.vehicle)));
+        a_out = a_in + p.final_hold;
+      }
+      if (a_out < sc.lo_min || a_in > sc.hi_max) continue;
+      sc.stays.push_back({a_in, a_out, s.vehicle, s.d});
+    }
+    sc.count[cell] = static_cast<std::uint32_t>(sc.stays.size()) - sc.first[cell];
   }
   const double* row(Decision d, Decision d_in) const {
     return prices + (static_cast<int>(d) * kNumDecisions + static_cast<int>(d_in)) * kNumDecisions;

@@ -17,6 +17,7 @@ struct OpenNode {
   double f;  ///< g + heuristic, s (>= +0.0, not NaN)
   double g;  ///< cost so far when pushed, s (>= +0.0, not NaN)
   int id;    ///< dense state id
+  int slot;  ///< the state's StateTable::position() (not part of the order)
 };
 
 /// Min-heap on (f, then greatest g) with std::push_heap / std::pop_heap's exact element moves (see the file comment).
@@ -75,11 +76,12 @@ class OpenHeap {
       a[hole] = a[child];
       hole = child;
     }
-    if ((len & 1) == 0 && child == (len - 2) / 2) {
-      child = 2 * (child + 1);
-      a[hole] = a[child - 1];
-      hole = child - 1;
-    }
+    // A lone left child at the bottom (even len): the hole moves into it. Without a branch: when there is none,
+    // the hole copies itself and stays.
+    const bool lone = (len & 1) == 0 && child == (len - 2) / 2;
+    const std::size_t next = lone ? 2 * child + 1 : hole;
+    a[hole] = a[next];
+    hole = next;
     sift_up(hole, 0, v);
   }
 

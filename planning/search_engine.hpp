@@ -74,6 +74,10 @@ class SearchEngine {
   void prepare_grid(const Grid& grid);
   void prepare_goal(const Grid& grid, Cell goal);
   double heuristic(int cell, int r, int m) const;
+  void prepare_heuristic();  // h_turn_, h_accel_ from t_turn_ and acc_
+  static int heuristic_case(bool dx, bool dy, bool horiz, bool moving) {
+    return static_cast<int>(dx) | static_cast<int>(dy) << 1 | static_cast<int>(horiz) << 2 | static_cast<int>(moving) << 3;
+  }
 
   StateTable table_;  // the states reached by the current search
   OpenHeap heap_;  // the open list (exact-tie order of std::push_heap / std::pop_heap on (f, g))
@@ -90,6 +94,9 @@ class SearchEngine {
   // Per-search constants.
   double t_move_ = 1.0, t_turn_ = 1.0, acc_ = 0.5;
   bool timed_ = false;
+  // The heuristic's turn and acceleration terms by heuristic_case(), s (per search).
+  double h_turn_[16] = {};
+  double h_accel_[16] = {};
 };
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -99,23 +106,29 @@ inline double SearchEngine::heuristic(int cell, int r, int m) const {
   const int dx = hx_[c.i];
   const int dy = hy_[c.j];
   if (dx == 0 && dy == 0) return 0.0;  // at the goal (its final stop is already in g)
-  const bool horiz = r == static_cast<int>(Orient::H);
-  const bool turn = (dx != 0 && dy != 0) || (dx != 0 && !horiz) || (dy != 0 && horiz);
   // Maps with obstacles: exact (breadth-first) distance instead of Manhattan; +inf when unreachable.
   double cells_to_go = dx + dy;
   if (dist_) {
     const std::int32_t d = dist_[cell];
     cells_to_go = d < 0 ? std::numeric_limits<double>::infinity() : static_cast<double>(d);  // < 0: unreachable
   }
-  double h = cells_to_go * t_move_ + (turn ? t_turn_ : 0.0);
-  if (timed_) {
+  // The turn and the acceleration terms of this case (prepare_heuristic), added in the same order as written out:
+  // (cells_to_go * t_move + turn) + accel.
+  const int k = heuristic_case(dx != 0, dy != 0, r == static_cast<int>(Orient::H), m != 0);
+  const double h = cells_to_go * t_move_ + h_turn_[k];
+  return timed_ ? h + h_accel_[k] : h;
+}
+
+inline void SearchEngine::prepare_heuristic() {
+  for (int k = 0; k < 16; ++k) {
+    const bool mx = k & 1, my = k & 2, horiz = k & 4, moving = k & 8;
+    const bool turn = (mx && my) || (mx && !horiz) || (my && horiz);
+    h_turn_[k] = turn ? t_turn_ : 0.0;
     // Every leg pays an acceleration and a deceleration; a leg under way has paid its acceleration.
-    const int legs = (dx != 0) + (dy != 0);
-    const bool along = m != 0 && ((horiz && dx != 0) || (!horiz && dy != 0));
-    if (along) h += acc_ + 2.0 * acc_ * (legs - 1);
-    else h += (m != 0 ? acc_ : 0.0) + 2.0 * acc_ * legs;
+    const int legs = mx + my;
+    const bool along = moving && ((horiz && mx) || (!horiz && my));
+    h_accel_[k] = along ? acc_ + 2.0 * acc_ * (legs - 1) : (moving ? acc_ : 0.0) + 2.0 * acc_ * legs;
   }
-  return h;
 }
 
 template <class P>
@@ -131,6 +144,17 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   t_move_ = 1.0 / lim.v_max;
   t_turn_ = turn_time(lim);
   acc_ = timed_ ? accel_overhead(lim) : 0.0;
+  prepare_heuristic();
+  // A move's duration by the motion m of the state it leaves and the move k (0: E/N, motion 1; 1: W/S, motion 2):
+  // continuing the leg, starting from rest, or reversing (timed search; the plain search: one cell at v-bar).
+  double move_dt[3][2];
+  for (int mm = 0; mm < 3; ++mm) {
+    for (int k = 0; k < 2; ++k) {
+      double dt = t_move_;
+      if (timed_) dt += mm == k + 1 ? 0.0 : (mm == 0 ? acc_ : 2.0 * acc_);
+      move_dt[mm][k] = dt;
+    }
+  }
   const int buckets = timed_ ? std::max(1, static_cast<int>(std::ceil(spec.horizon / spec.wait_step))) + 1 : 1;
   const int motions = timed_ ? 3 : 1;
   table_.clear();
@@ -150,8 +174,9 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   const int goal_cell = grid.index(spec.goal);
   const int s0 = make_id(start_cell, static_cast<int>(spec.start.r), 0, 0);
   bool fresh = false;
-  table_.find_or_add(s0, fresh) = {0.0, 0.0f, -1, static_cast<std::uint8_t>(Decision::Wait), false};
-  heap_.push({heuristic(start_cell, static_cast<int>(spec.start.r), 0), 0.0, s0});
+  SearchState& first = table_.find_or_add(s0, fresh);
+  first = {0.0, 0.0f, -1, static_cast<std::uint8_t>(Decision::Wait), false, start_cell};
+  heap_.push({heuristic(start_cell, static_cast<int>(spec.start.r), 0), 0.0, s0, table_.position(first)});
   int found = -1;
   long expanded = 0;
 
@@ -166,20 +191,21 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
   auto relax = [&](SearchState& n, bool is_new, int nid, double g, double t, int parent, Decision d, int cell, int r,
                    int m) {
     if (!is_new && g >= n.g) return;
-    n = {g, static_cast<float>(t), parent, static_cast<std::uint8_t>(d), false};
-    heap_.push({g + heuristic(cell, r, m), g, nid});
+    n = {g, static_cast<float>(t), parent, static_cast<std::uint8_t>(d), false, cell};
+    heap_.push({g + heuristic(cell, r, m), g, nid, table_.position(n)});
   };
 
   while (!heap_.empty()) {
     const OpenNode cur = heap_.pop();
-    SearchState& cs = *table_.find(cur.id);  // valid until the first relax below (which may grow the table)
+    SearchState& cs = table_.at(cur.slot);  // valid until the first relax below (which may grow the table)
     if (cs.closed || cur.g > cs.g) continue;
     cs.closed = true;
     // Decode the dense id; the motion follows from the decision that reached the state (moves E/N: 1, W/S: 2).
     const int r = cur.id & 1;
-    const int cell = (cur.id >> 1) % cells;
+    const int cell = cs.cell;
     const Decision d_in = static_cast<Decision>(cs.dec);
-    const int m = timed_ && is_move(d_in) ? (d_in == Decision::E || d_in == Decision::N ? 1 : 2) : 0;
+    static constexpr int kMotionAfter[kNumDecisions] = {1, 2, 1, 2, 0, 0};  // N, S, E, W, Rot, Wait
+    const int m = timed_ ? kMotionAfter[cs.dec] : 0;
     if (cell == goal_cell) {
       found = cur.id;
       break;
@@ -198,8 +224,7 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
       if (to < 0) continue;
       if (!policy.admit(cell, to, d)) continue;
       const int nm = k + 1;
-      double dt = t_move_;
-      if (timed_) dt += m == nm ? 0.0 : (m == 0 ? acc_ : 2.0 * acc_);
+      const double dt = move_dt[m][k];
       const double tn = t + dt;
       // Arriving at the goal includes the final deceleration to rest (timed search).
       const double stop_at_goal = to == goal_cell ? acc_ : 0.0;

@@ -17,6 +17,7 @@ struct SearchState {
   int parent = -1;        ///< id of the predecessor (-1 at the start)
   std::uint8_t dec = 0;   ///< decision that reached the state
   bool closed = false;    ///< expanded already
+  int cell = 0;           ///< cell (dense index) of the state, kept for the search (it fits the padding)
 };
 
 /// Dense state id -> SearchState for one search at a time. The states live back to back in the order they were
@@ -57,6 +58,11 @@ class StateTable {
       }
     }
   }
+  /// Position of a state of this table among the states stored since the last clear() (it does not change when
+  /// the table grows, unlike the state's address).
+  int position(const SearchState& s) const { return static_cast<int>(&s - states_.data()); }
+  /// The state at a position() (no lookup of the id).
+  SearchState& at(int position) { return states_[static_cast<std::size_t>(position)]; }
   /// States stored since the last clear().
   std::size_t size() const { return states_.size(); }
   /// Slots in use by this search (a power of two; at least twice size()).

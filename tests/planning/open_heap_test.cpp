@@ -34,7 +34,7 @@ TEST(OpenHeap, PopsInStdHeapOrderThroughTiesAndInterleavedPushes) {
       if (push) {
         const double g = cost(x);
         const double f = g + cost(x);
-        const OpenNode n{f, g, next_id++};
+        const OpenNode n{f, g, next_id++, 0};
         heap.push(n);
         ref.push_back(n);
         std::push_heap(ref.begin(), ref.end(), std_after);
@@ -65,7 +65,7 @@ TEST(OpenHeap, OrdersLikeTheComparatorOnNonNegativeCosts) {
     for (double g1 : vals) {
       for (double f2 : vals) {
         for (double g2 : vals) {
-          const OpenNode a{f1, g1, 0}, b{f2, g2, 1};
+          const OpenNode a{f1, g1, 0, 0}, b{f2, g2, 1, 0};
           EXPECT_EQ(OpenHeap::after(a, b), std_after(a, b)) << f1 << " " << g1 << " / " << f2 << " " << g2;
         }
       }

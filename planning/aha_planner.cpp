@@ -26,6 +26,19 @@ inline double encounter_price(const AhaParams& p, Decision d, Decision d_in, Dec
                                       : p.delta_0;
 }
 
+/// The interval [a_in, a_out] (s) during which AHA counts stay `s` as occupying its cell: as published, except a
+/// final rest (t_out = +inf), which the vehicle leaves for its next mission about `final_hold` after it last
+/// planned, not before `now` (the hub's time) unless it fell silent earlier.
+inline void stay_window(const Hub& hub, const AhaParams& p, const StayInterval& s, double now, double& a_in,
+                        double& a_out) {
+  a_in = s.t_in;
+  a_out = s.t_out;
+  if (std::isinf(a_out)) {
+    a_in = std::max(a_in, std::min(now, hub.silent_since(s.vehicle)));
+    a_out = a_in + p.final_hold;
+  }
+}
+
 /// Sum over the other vehicles of their worst encounter price, as in aha_encounter_cost, over the stays [b, e);
 /// `row` holds the prices for this (d, d_in) by the other's decision (the same values encounter_price gives).
 template <class It>
@@ -81,11 +94,8 @@ struct Encounters {
     const double hub_now = hub.now();
     for (const StayInterval& s : hub.index().stays(cell)) {
       if (s.vehicle == self) continue;
-      double a_in = s.t_in, a_out = s.t_out;
-      if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after it was last heard from
-        a_in = std::max(a_in, std::min(hub_now, hub.silent_since(s.vehicle)));
-        a_out = a_in + p.final_hold;
-      }
+      double a_in, a_out;
+      stay_window(hub, p, s, hub_now, a_in, a_out);
       if (a_out < sc.lo_min || a_in > sc.hi_max) continue;
       sc.stays.push_back({a_in, a_out, s.vehicle, s.d});
     }
@@ -137,11 +147,8 @@ double aha_encounter_cost(const Hub& hub, const AhaParams& p, int self, int cell
   double sum = 0.0;
   for (const StayInterval& s : hub.index().stays(cell)) {
     if (s.vehicle == self) continue;
-    double a_in = s.t_in, a_out = s.t_out;
-    if (std::isinf(a_out)) {  // final rest: it plans its next mission soon after it was last heard from
-      a_in = std::max(a_in, std::min(now, hub.silent_since(s.vehicle)));
-      a_out = a_in + p.final_hold;
-    }
+    double a_in, a_out;
+    stay_window(hub, p, s, now, a_in, a_out);
     if (a_out < lo || a_in > hi) continue;
     const double c = encounter_price(p, d, d_in, s.d);
     if (s.vehicle != last) {

@@ -70,7 +70,6 @@ class SearchEngine {
   void search(const Grid& grid, const Limits& lim, const SearchSpec& spec, const P& policy, SearchResult& out);
 
  private:
-  // Motion of a state: 0 at rest, 1 moving in + direction (E or N), 2 moving in - direction (W or S).
   void prepare_grid(const Grid& grid);
   void prepare_goal(const Grid& grid, Cell goal);
   double heuristic(int cell, int r, int m) const;
@@ -204,6 +203,7 @@ void SearchEngine::search(const Grid& grid, const Limits& lim, const SearchSpec&
     const int r = cur.id & 1;
     const int cell = cs.cell;
     const Decision d_in = static_cast<Decision>(cs.dec);
+    // Motion of a state: 0 at rest, 1 moving in + direction (E or N), 2 moving in - direction (W or S).
     static constexpr int kMotionAfter[kNumDecisions] = {1, 2, 1, 2, 0, 0};  // N, S, E, W, Rot, Wait
     const int m = timed_ ? kMotionAfter[cs.dec] : 0;
     if (cell == goal_cell) {

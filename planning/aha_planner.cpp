@@ -50,8 +50,9 @@ double encounter_sum(const double* row, It b, It e, double lo, double hi) {
   // and finite: x * 1.0 == x, x * 0.0 == +0.0, s + 0.0 == s, and max(w, +0.0) == w. A stay that misses the window
   // leaves sum, worst and last as they are.
   for (; b != e; ++b) {
-    const bool hit = !(b->a_out < lo) & !(b->a_in > hi);
-    const bool next = hit & (b->vehicle != last);  // first stay of another vehicle
+    // 0/1 as unsigned, not bool: `&` on bools is a -Wbitwise-instead-of-logical error under clang (the fuzz build).
+    const unsigned hit = static_cast<unsigned>(!(b->a_out < lo)) & static_cast<unsigned>(!(b->a_in > hi));
+    const unsigned next = hit & static_cast<unsigned>(b->vehicle != last);  // first stay of another vehicle
     const double n = static_cast<double>(next);
     sum += worst * n;
     worst = std::max(worst * (1.0 - n), row[static_cast<int>(b->d)] * static_cast<double>(hit));

@@ -149,7 +149,7 @@ bool search_group(const SimModel& m, const WorldState& w, const std::vector<int>
       open.push({h(g.index(c0)), h(g.index(c0)), 0});
       int found = -1;
       while (!open.empty() && budget > 0) {
-        const auto [f, hh, ni] = open.top();
+        const int ni = std::get<2>(open.top());  // not a structured binding: clang 14 cannot capture one in a lambda
         open.pop();
         const Node nd = nodes[ni];
         const std::size_t kk = key(nd.cell, nd.r, nd.k);

@@ -94,13 +94,11 @@ void box2d_alone_step(benchmark::State& state) {
   Box2dAloneDef def;
   def.grid = size;
   def.boxes = std::lround(0.25 * size * size);
-  long steps = 0;
   std::vector<double> us;
   for (auto _ : state) {
     const double t0 = thread_cpu_us();
     const long n = box2d_alone_run(def, 1.0);  // world built once per 100 steps (about one step's cost)
     us.push_back((thread_cpu_us() - t0) / static_cast<double>(n));
-    steps += n;
   }
   std::sort(us.begin(), us.end());
   if (!us.empty()) state.counters["median_cpu_us_per_step"] = us[us.size() / 2];

@@ -60,7 +60,8 @@ TEST(StateTable, AStateFoundAgainIsTheSameRecord) {
   EXPECT_EQ(again.g, 3.5);
   EXPECT_EQ(t.size(), 1u);
   t.clear();
-  EXPECT_TRUE(&t.find_or_add(42, fresh) != nullptr && fresh) << "a state of the last search counts as new";
+  t.find_or_add(42, fresh);
+  EXPECT_TRUE(fresh) << "a state of the last search counts as new";
   EXPECT_EQ(t.find(42)->g, 0.0);
 }
 

@@ -9,7 +9,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long bench
+.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long bench clang-check
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -69,6 +69,15 @@ fuzz: deps
 	./build-fuzz/tests/fuzz/scenario_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
 	  -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus tests/fuzz/corpus
 	@echo "fuzz: no crash in $(FUZZ_SECONDS) s; copy any file from build-fuzz/artifacts/ to tests/fuzz/regressions/"
+
+# Every target built with clang -Werror (build-clang/), nothing run: clang's warnings differ from GCC's, and CI's only
+# clang build is the fuzz target, which compiles a part of the code. Run before landing (docs/reliability.md).
+clang-check: deps
+	@missing=$$(for p in $(FUZZ_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; fi
+	@CC=clang CXX=clang++ cmake -S . -B build-clang -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build build-clang -j $(JOBS)
+	@echo "clang-check: every target builds with clang -Werror"
 
 # One hour simulated at density 0.5 with Box2D, AHA and injected faults (scenarios/soak.yaml), or only its first
 # SOAK_SECONDS simulated seconds (CI: SOAK_SECONDS=300).

@@ -22,7 +22,8 @@ double wrap_delta(double a, double b, double l) {
 Box2dContactMonitor::Box2dContactMonitor(const Grid& grid, double vehicle_half_extent)
     : grid_(grid),
       vehicle_half_(vehicle_half_extent + 5e-4),
-      reach_(std::max(2.0 * vehicle_half_, vehicle_half_ + kObstacleHalf)) {}
+      reach_(std::max(2.0 * vehicle_half_, vehicle_half_ + kObstacleHalf)),
+      l_(grid.size()) {}
 
 std::uint64_t Box2dContactMonitor::key(std::uint64_t a, std::uint64_t b) {
   if (a > b) std::swap(a, b);
@@ -106,6 +107,10 @@ void Box2dContactMonitor::scan_seam_all_pairs(std::span<b2Body* const> bodies) {
   if (!grid_.wrap()) return;
   std::size_t n_lo[2], n_hi[2];
   collect_edges(bodies, n_lo, n_hi);
+  test_all_pairs(n_lo, n_hi);
+}
+
+void Box2dContactMonitor::test_all_pairs(const std::size_t n_lo[2], const std::size_t n_hi[2]) {
   for (int axis = 0; axis < 2; ++axis) {
     const auto& lo = lo_[axis];
     const auto& hi = hi_[axis];
@@ -117,7 +122,24 @@ void Box2dContactMonitor::scan_seam_all_pairs(std::span<b2Body* const> bodies) {
 }
 
 void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
+  begin_seam();
+  for (b2Body* b : bodies) note_body(b, b->GetPosition());
+  end_seam();
+}
+
+// The staged scan: the obstacles near each edge first (n_lo_ / n_hi_ of them), then the bodies as note_body sees
+// them, in index order (the lists collect_edges builds).
+void Box2dContactMonitor::begin_seam() {
   seam_.clear();
+  for (int axis = 0; axis < 2; ++axis) {
+    lo_[axis].assign(static_lo_[axis].begin(), static_lo_[axis].end());
+    hi_[axis].assign(static_hi_[axis].begin(), static_hi_[axis].end());
+    n_lo_[axis] = lo_[axis].size();
+    n_hi_[axis] = hi_[axis].size();
+  }
+}
+
+void Box2dContactMonitor::end_seam() {
   if (!grid_.wrap()) return;
   const double l = grid_.size();
   // test_pair keeps a pair only if the centres are within reach_ along the seam too (the wrap-aware offset, to
@@ -126,11 +148,11 @@ void Box2dContactMonitor::scan_seam(std::span<b2Body* const> bodies) {
   // than half a lap, every pair, as scan_seam_all_pairs.
   const double window = reach_ + 1e-3;
   if (2.0 * window >= l) {
-    scan_seam_all_pairs(bodies);
+    test_all_pairs(n_lo_, n_hi_);
     return;
   }
-  std::size_t n_lo[2], n_hi[2];
-  collect_edges(bodies, n_lo, n_hi);
+  const std::size_t* n_hi = n_hi_;
+  const std::size_t* n_lo = n_lo_;
   auto wrapped = [l](double c) { return c < 0.0 ? c + l : (c >= l ? c - l : c); };
   for (int axis = 0; axis < 2; ++axis) {
     const bool across_x = axis == 0;

@@ -32,6 +32,19 @@ class Box2dContactMonitor final : public b2ContactListener {
   /// Finds the pairs that touch across the seam at the bodies' current poses (call before b2World::Step,
   /// so both tests see the same poses Box2D's collision pass sees).
   void scan_seam(std::span<b2Body* const> bodies);
+  /// scan_seam in three stages, for a caller that already walks the bodies (the backend's force pass): begin_seam(),
+  /// then note_body(b, its position) for every body in index order, then end_seam(). The same pairs as scan_seam.
+  void begin_seam();
+  /// Stage 2 of the staged scan: body `b`, whose position is `p` (b->GetPosition()), in index order.
+  void note_body(b2Body* b, b2Vec2 p) {
+    if (!grid_.wrap()) return;
+    if (p.x < reach_) lo_[0].push_back(b);
+    if (p.x > l_ - reach_) hi_[0].push_back(b);
+    if (p.y < reach_) lo_[1].push_back(b);
+    if (p.y > l_ - reach_) hi_[1].push_back(b);
+  }
+  /// Stage 3 of the staged scan: tests the pairs of the bodies noted near the seams' edges.
+  void end_seam();
   /// scan_seam's answer by testing every pair of a body near a seam's low edge and one near its high edge (the scan
   /// before it sorted the high edge), for tests: finish_step then counts the same pairs.
   void scan_seam_all_pairs(std::span<b2Body* const> bodies);
@@ -55,6 +68,7 @@ class Box2dContactMonitor final : public b2ContactListener {
   static std::uint64_t key(std::uint64_t a, std::uint64_t b);
   void test_pair(b2Body* a, b2Body* b, bool across_x);
   void collect_edges(std::span<b2Body* const> bodies, std::size_t n_lo[2], std::size_t n_hi[2]);
+  void test_all_pairs(const std::size_t n_lo[2], const std::size_t n_hi[2]);
   /// A body near a seam's high edge, keyed by its coordinate along the seam (the other axis), wrapped into [0, L).
   struct Edge {
     double along;  ///< coordinate along the seam, cells
@@ -67,6 +81,8 @@ class Box2dContactMonitor final : public b2ContactListener {
   Grid grid_;
   double vehicle_half_;  // half AABB side of a vehicle, cells
   double reach_;         // largest centre distance (per axis) at which two bodies can touch, cells
+  double l_;             // side of the torus, cells
+  std::size_t n_lo_[2] = {0, 0}, n_hi_[2] = {0, 0};  // staged scan: obstacles at the head of lo_ / hi_, per axis
   std::vector<std::uint64_t> plane_;  // pairs touching in the plane (listener)
   std::vector<std::uint64_t> seam_;   // pairs touching across the seam (this step's scan)
   std::vector<std::uint64_t> now_;

@@ -298,10 +298,15 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
   const double alpha_lim = lim.alpha_max * (1.0 + g.margin);
   double peak = peak_force_ratio_;
   const FastDelta delta{grid.wrap(), static_cast<double>(grid.size())};
-  // 1. Tracking law: advance each reference exactly, then push the body toward it.
+  // 1. Tracking law: advance each reference exactly, then push the body toward it. The same pass notes the bodies
+  // near the torus seam for step 2 (forces move no body: the poses Box2D's collision pass is about to see).
+  Box2dContactMonitor& seam = *m.contacts;
+  seam.begin_seam();
   for (std::size_t i = 0; i < m.bodies.size(); ++i) {
     TrackState& t = m.track[i];
     b2Body* b = m.bodies[i];
+    const b2Vec2 p = b->GetPosition();
+    seam.note_body(b, p);
     const VehicleState prev = t.ref;
     const MotionGoal& goal = goals[i];
     // A reference at rest on its goal stays there: skip the profile (most waiting vehicles).
@@ -317,7 +322,6 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     const double nx = delta(prev.x, t.ref.x) / dt;
     const double ny = delta(prev.y, t.ref.y) / dt;
     const double nth = (t.ref.theta - prev.theta) / dt;
-    const b2Vec2 p = b->GetPosition();
     const b2Vec2 vel = b->GetLinearVelocity();
     if (m.noise) {
       // The controller reads the pose with noise (the body, the sleep test and the reported state keep the truth)
@@ -381,8 +385,8 @@ void Box2dDynamics::step(std::span<const MotionGoal> goals, double dt, std::span
     b->ApplyTorque(cmd[2], false);
   }
   peak_force_ratio_ = peak;
-  // 2. Contacts across the seam at the poses Box2D's collision pass is about to see; then the step.
-  m.contacts->scan_seam(m.bodies);
+  // 2. Contacts across the seam at the poses Box2D's collision pass is about to see (noted in step 1); then the step.
+  seam.end_seam();
   const auto t0 = std::chrono::steady_clock::now();
   m.world->Step(static_cast<float>(dt), m.velocity_iterations, m.position_iterations);
   m.stepped = true;

@@ -24,39 +24,47 @@ enum class Mode : std::uint8_t {
 };
 
 /// Per-vehicle executive state: trajectory progress, reservation aim, mission and counters.
-struct VehicleRuntime {
-  Trajectory traj;              ///< the trajectory being executed (also published on the hub)
-  std::size_t k = 0;            ///< index of the step the vehicle is at (or leaving)
-  std::size_t leg_end = 0;      ///< Moving: index of the break point w in traj.steps
+///
+/// Layout: the fields the per-physics-step loops read and write for every vehicle (run_controllers,
+/// advance_executors; the hub round's wants_plan and refresh_estimate) come first, in the struct's first two cache
+/// lines, and the struct is cache-line aligned: a large fleet's loops then touch two lines per vehicle instead of
+/// four or five (tests/sim/world_state_layout_test.cpp). The order of fields changes nothing else.
+struct alignas(64) VehicleRuntime {
+  // Cache line 0: what every step reads for every vehicle.
   Mode mode = Mode::Idle;       ///< current activity
-  std::vector<int> leg;         ///< Moving: cells (dense) of steps k..leg_end, in order
-  int aim = 0;                  ///< Moving: index into `leg` of the cell it brakes into (its reserved reach)
+  bool active = true;           ///< false while failed: no hub traffic, stops inside its reservation
+  bool has_target = false;      ///< false when the explicit target list is exhausted
   // Copies of what the per-physics-step code reads of the leg, kept beside the fields above: leg and traj live on
   // the heap, one random cache miss each per vehicle and step on a large fleet. Set with the leg and with aim.
-  Cell aim_cell;                ///< Moving: cell of leg[aim]
-  Cell w_cell;                  ///< Moving: cell of leg.back(), the break point w
   Decision leg_d = Decision::Wait;  ///< Moving: decision of traj.steps[k] (the leg's direction)
   Orient leg_r = Orient::H;     ///< Moving: orientation of traj.steps[k]
-  double wait_until = 0.0;      ///< Waiting: end of the wait, s
-  double rotate_to = 0.0;       ///< Rotating: target heading, rad
-  Cell target;                  ///< final destination f of the current mission
-  bool has_target = false;      ///< false when the explicit target list is exhausted
-  std::size_t next_target = 0;  ///< index into the scenario's explicit target list
-  double next_plan_at = 0.0;    ///< earliest time of the next planning attempt, s
+  int aim = 0;                  ///< Moving: index into `leg` of the cell it brakes into (its reserved reach)
+  Cell aim_cell;                ///< Moving: cell of leg[aim]
+  Cell w_cell;                  ///< Moving: cell of leg.back(), the break point w
   double still_since = 0.0;     ///< time the vehicle last moved while in Moving, s
   double odometer = 0.0;        ///< distance travelled, cells
+  double active_time = 0.0;     ///< time spent active, s
+  double active_distance = 0.0; ///< distance travelled while active, cells
+  // Cache line 1: the leg's bounds and the other modes' targets.
+  std::vector<int> leg;         ///< Moving: cells (dense) of steps k..leg_end, in order
+  std::size_t k = 0;            ///< index of the step the vehicle is at (or leaving)
+  std::size_t leg_end = 0;      ///< Moving: index of the break point w in traj.steps
+  double wait_until = 0.0;      ///< Waiting: end of the wait, s
+  double rotate_to = 0.0;       ///< Rotating: target heading, rad
+  double next_plan_at = 0.0;    ///< earliest time of the next planning attempt, s
+  // The rest: read when a segment, a plan, a mission or a fault changes, or by the stall detector and priority.
+  Trajectory traj;              ///< the trajectory being executed (also published on the hub)
+  Cell target;                  ///< final destination f of the current mission
+  std::size_t next_target = 0;  ///< index into the scenario's explicit target list
   int missions = 0;             ///< missions completed
   long plans = 0;               ///< successful plan() calls
   long failed_plans = 0;        ///< plan() calls that found no path
   double last_arrival = -1.0;   ///< time the last mission was completed, s (-1: none yet)
-  bool active = true;           ///< false while failed: no hub traffic, stops inside its reservation
   double inactive_until = 0.0;  ///< while failed: time it comes back, s (infinity = never)
   long failures = 0;            ///< times this vehicle failed
   int cycle_start_missions = 0; ///< `inactive_every.at: random`: missions completed when its current cycle began
   double cycle_fail_at = std::numeric_limits<double>::infinity();  ///< ... and that cycle's failure moment, s
                                                                    ///< (infinity: none pending)
-  double active_time = 0.0;     ///< time spent active, s
-  double active_distance = 0.0; ///< distance travelled while active, cells
   int best_distance = 0;        ///< stall detector: shortest distance to go to the target so far (route length), cells
   double last_progress = 0.0;   ///< stall detector: last time it got closer to its target (or was inactive), s
   int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1

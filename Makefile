@@ -9,7 +9,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 FUZZ_PACKAGES := clang libclang-rt-14-dev
 FUZZ_SECONDS ?= 60
 
-.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long bench clang-check
+.PHONY: demo test deps configure build clean sanitize fuzz soak mutants ci-long bench clang-check fuzz-deps
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
@@ -59,10 +59,13 @@ sanitize: deps
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
-# libFuzzer on the scenario loader and override parser for FUZZ_SECONDS over the seed corpus in tests/fuzz/corpus.
-fuzz: deps
+# clang and its fuzzer runtime, for `fuzz` and `clang-check`.
+fuzz-deps: deps
 	@missing=$$(for p in $(FUZZ_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
 	if [ -n "$$missing" ]; then $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; fi
+
+# libFuzzer on the scenario loader and override parser for FUZZ_SECONDS over the seed corpus in tests/fuzz/corpus.
+fuzz: fuzz-deps
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHIGHWAYS_FUZZ=ON >/dev/null
 	@cmake --build build-fuzz --target scenario_fuzz -j $(JOBS)
 	@mkdir -p build-fuzz/corpus build-fuzz/artifacts
@@ -72,9 +75,7 @@ fuzz: deps
 
 # Every target built with clang -Werror (build-clang/), nothing run: clang's warnings differ from GCC's, and CI's only
 # clang build is the fuzz target, which compiles a part of the code. Run before landing (docs/reliability.md).
-clang-check: deps
-	@missing=$$(for p in $(FUZZ_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
-	if [ -n "$$missing" ]; then $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; fi
+clang-check: fuzz-deps
 	@CC=clang CXX=clang++ cmake -S . -B build-clang -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build build-clang -j $(JOBS)
 	@echo "clang-check: every target builds with clang -Werror"

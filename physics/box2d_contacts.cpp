@@ -22,8 +22,7 @@ double wrap_delta(double a, double b, double l) {
 Box2dContactMonitor::Box2dContactMonitor(const Grid& grid, double vehicle_half_extent)
     : grid_(grid),
       vehicle_half_(vehicle_half_extent + 5e-4),
-      reach_(std::max(2.0 * vehicle_half_, vehicle_half_ + kObstacleHalf)),
-      l_(grid.size()) {}
+      reach_(std::max(2.0 * vehicle_half_, vehicle_half_ + kObstacleHalf)) {}
 
 std::uint64_t Box2dContactMonitor::key(std::uint64_t a, std::uint64_t b) {
   if (a > b) std::swap(a, b);
@@ -151,8 +150,6 @@ void Box2dContactMonitor::end_seam() {
     test_all_pairs(n_lo_, n_hi_);
     return;
   }
-  const std::size_t* n_hi = n_hi_;
-  const std::size_t* n_lo = n_lo_;
   auto wrapped = [l](double c) { return c < 0.0 ? c + l : (c >= l ? c - l : c); };
   for (int axis = 0; axis < 2; ++axis) {
     const bool across_x = axis == 0;
@@ -161,7 +158,7 @@ void Box2dContactMonitor::end_seam() {
     hi_sorted_.clear();
     for (std::size_t k = 0; k < hi.size(); ++k) {
       const b2Vec2 p = hi[k]->GetPosition();
-      hi_sorted_.push_back({wrapped(across_x ? p.y : p.x), hi[k], k < n_hi[axis]});
+      hi_sorted_.push_back({wrapped(across_x ? p.y : p.x), hi[k], k < n_hi_[axis]});
     }
     std::sort(hi_sorted_.begin(), hi_sorted_.end(), [](const Edge& a, const Edge& b) { return a.along < b.along; });
     auto first_at = [this](double c) {
@@ -170,7 +167,7 @@ void Box2dContactMonitor::end_seam() {
     };
     for (std::size_t i = 0; i < lo.size(); ++i) {
       b2Body* a = lo[i];
-      const bool fixed = i < n_lo[axis];
+      const bool fixed = i < n_lo_[axis];
       const b2Vec2 p = a->GetPosition();
       const double c = wrapped(across_x ? p.y : p.x);
       auto test_range = [&](double from, double to) {  // high-edge bodies with along in [from, to]

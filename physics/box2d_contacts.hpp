@@ -38,10 +38,11 @@ class Box2dContactMonitor final : public b2ContactListener {
   /// Stage 2 of the staged scan: body `b`, whose position is `p` (b->GetPosition()), in index order.
   void note_body(b2Body* b, b2Vec2 p) {
     if (!grid_.wrap()) return;
+    const double l = grid_.size();
     if (p.x < reach_) lo_[0].push_back(b);
-    if (p.x > l_ - reach_) hi_[0].push_back(b);
+    if (p.x > l - reach_) hi_[0].push_back(b);
     if (p.y < reach_) lo_[1].push_back(b);
-    if (p.y > l_ - reach_) hi_[1].push_back(b);
+    if (p.y > l - reach_) hi_[1].push_back(b);
   }
   /// Stage 3 of the staged scan: tests the pairs of the bodies noted near the seams' edges.
   void end_seam();
@@ -81,7 +82,6 @@ class Box2dContactMonitor final : public b2ContactListener {
   Grid grid_;
   double vehicle_half_;  // half AABB side of a vehicle, cells
   double reach_;         // largest centre distance (per axis) at which two bodies can touch, cells
-  double l_;             // side of the torus, cells
   std::size_t n_lo_[2] = {0, 0}, n_hi_[2] = {0, 0};  // staged scan: obstacles at the head of lo_ / hi_, per axis
   std::vector<std::uint64_t> plane_;  // pairs touching in the plane (listener)
   std::vector<std::uint64_t> seam_;   // pairs touching across the seam (this step's scan)

@@ -38,6 +38,11 @@ void update_stalls(const SimModel& m, WorldState& w) {
         r.best_distance = d;
         r.last_progress = w.time;
       }
+      if (w.time - r.last_progress > w.no_progress_max_s) {
+        w.no_progress_max_s = w.time - r.last_progress;
+        w.no_progress_max_vehicle = v;
+        w.no_progress_max_at_s = w.time;
+      }
     }
     if (r.stall_event >= 0 && !stalled(v)) {
       StallEvent& e = w.stalls[r.stall_event];

@@ -21,7 +21,8 @@ int distance_to_go(const Grid& grid, Cell from, Cell target);
 void note_progress(const SimModel& m, WorldState& w, int v);
 
 /// Updates each vehicle's progress, closes events whose members all progressed again, and groups newly stalled
-/// vehicles with their stalled neighbours (by the hub's occupant map) into new or existing events.
+/// vehicles with their stalled neighbours (by the hub's occupant map) into new or existing events; keeps the
+/// longest wait without progress of any working vehicle so far (w.no_progress_max_s).
 void update_stalls(const SimModel& m, WorldState& w);
 
 }  // namespace hw

@@ -131,6 +131,9 @@ std::uint64_t state_hash(const WorldState& w, const Dynamics& dyn) {
     for (Cell c : e.cells) add_cell(h, c);
     h.add(e.open);
   }
+  h.add(w.no_progress_max_s);
+  h.add(w.no_progress_max_vehicle);
+  h.add(w.no_progress_max_at_s);
   h.add(static_cast<std::uint64_t>(w.timeline.size()));
   for (const TimelinePoint& p : w.timeline) {
     h.add(p.t);

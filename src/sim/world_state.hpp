@@ -131,6 +131,11 @@ struct WorldState {
   Rng fault_rng{0};                      ///< fault draws (separate stream)
   SafetyCounts safety;                   ///< invariant violations and contacts so far
   std::vector<StallEvent> stalls;        ///< stall events so far
+  /// Longest time a working vehicle has gone without getting closer to its target (the stall detector's clock,
+  /// read once a second), over the run so far, s: a few tens of seconds on a busy floor, hundreds for a lock.
+  double no_progress_max_s = 0.0;
+  int no_progress_max_vehicle = -1;      ///< the vehicle of no_progress_max_s (-1: none yet)
+  double no_progress_max_at_s = 0.0;     ///< when no_progress_max_s was read, s
   std::vector<TimelinePoint> timeline;   ///< samples every monitor.timeline_period
   long faults_injected = 0;              ///< failures + delayed grants + lost messages + rogue vehicles injected
   std::vector<RogueState> rogue;         ///< per vehicle when `faults.rogue` is configured, else empty

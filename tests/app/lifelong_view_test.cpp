@@ -52,6 +52,14 @@ void expect_consistent(const nlohmann::json& j) {
   EXPECT_LE(static_cast<long>(m["min"].get<int>()) * n, total);
   EXPECT_GE(static_cast<long>(m["max"].get<int>()) * n, total);
   EXPECT_LT(m["min"].get<int>(), m["max"].get<int>());  // 20 vehicles in 30 s do not all finish alike
+  // The longest wait without progress: a wait that ended (or was read) by then, of one of the vehicles.
+  ASSERT_TRUE(j.contains("no_progress_max_s"));
+  const double wait = j["no_progress_max_s"].get<double>(), at = j["no_progress_max_at_s"].get<double>();
+  EXPECT_GT(wait, 0.0);  // every vehicle stands at least while it turns or waits for its first grant
+  EXPECT_LE(wait, at);
+  EXPECT_LE(at, j["sim_time_s"].get<double>());
+  EXPECT_GE(j["no_progress_max_vehicle"].get<int>(), 0);
+  EXPECT_LT(j["no_progress_max_vehicle"].get<int>(), n);
 }
 
 }  // namespace

@@ -74,18 +74,18 @@ struct Recorded {
 
 // Recorded final-state hashes of kFaultyFleet (see the file comment for re-recording).
 constexpr Recorded kFleetHashes[] = {
-    {"astar", "ideal", 0xf6f99ee06f98678full},
-    {"astar", "box2d", 0x7a04d6509be8e258ull},
-    {"myopic", "ideal", 0x8759fb7904f9c7b1ull},
-    {"myopic", "box2d", 0x5af6ea2df9c7c2b6ull},
-    {"rba", "ideal", 0x8997e8758b006155ull},
-    {"rba", "box2d", 0x4534f11c21371adaull},
-    {"fha", "ideal", 0x9cde53b4d7599cddull},
-    {"fha", "box2d", 0xc80f998f6f005d73ull},
-    {"aha", "ideal", 0xcf0084c2b7d60512ull},
-    {"aha", "box2d", 0xbc90ec3d5d307885ull},
-    {"whca", "ideal", 0x69f0e182f5baa72eull},
-    {"whca", "box2d", 0xb71e98e5c2094d34ull},
+    {"astar", "ideal", 0x870d8de05773fcd4ull},
+    {"astar", "box2d", 0xfcc20f5c768f22a0ull},
+    {"myopic", "ideal", 0xd88318c7a730a279ull},
+    {"myopic", "box2d", 0x8c65a8386b3b91adull},
+    {"rba", "ideal", 0x5a8b3a055b06e93cull},
+    {"rba", "box2d", 0x4832f19a3960cd69ull},
+    {"fha", "ideal", 0xd055a8f7650ab413ull},
+    {"fha", "box2d", 0x2ce2c5e15ea971bcull},
+    {"aha", "ideal", 0x29b7176afcc55d2bull},
+    {"aha", "box2d", 0xcfbd0d2e35d9ab1full},
+    {"whca", "ideal", 0xa52985eae06ca671ull},
+    {"whca", "box2d", 0x90a98235b195be1aull},
 };
 
 struct FleetRun {
@@ -138,8 +138,10 @@ TEST(Determinism, FinalStateHashesToTheRecordedValue) {
   // inactive_every cycle state (the run itself did not change), and again when it grew to cover the stall-priority
   // fields of VehicleRuntime (priority_planned, yield_after), and again when the stall-priority push marks, the
   // priority-release clocks and the group re-plan's seed times moved into VehicleRuntime and were hashed (the run
-  // did not change: before they were hashed every recorded value still held).
-  constexpr std::uint64_t kRecorded = 0xcc7d9b133365fecdull;
+  // did not change: before they were hashed every recorded value still held), and again when the stall detector's
+  // longest wait (WorldState::no_progress_max_*) was added and hashed (the runs' JSON, the new fields and timings
+  // aside, equal the old binary's for the six planners on both backends and on the Kiva floors).
+  constexpr std::uint64_t kRecorded = 0x7df48d5247fb57bdull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: %s\n", hex(h).c_str());
   EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
@@ -169,8 +171,8 @@ constexpr double kKivaSeconds = 20.0;
 // the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2, and when
 // the stall fields moved into VehicleRuntime were hashed.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0x69f9982a2b81c733ull},
-    {"aha", "box2d", 0xbf6d75a840940d12ull},
+    {"aha", "ideal", 0xdb43a2c2bffa061aull},
+    {"aha", "box2d", 0x14bbde75596f3d35ull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -30,6 +30,12 @@ duration: 60
   EXPECT_EQ(v, (std::vector<int>{0, 1}));
   EXPECT_LT(stalls[0].cleared_s, 0.0);  // still stuck at the end
   EXPECT_EQ(sim->summary().stalls_open, 1);
+  // The longest wait is the lock's: from before its report (stalled 10 s at detected_s) to the run's end.
+  const RunSummary s = sim->summary();
+  EXPECT_GE(s.no_progress_max_s, 60.0 - stalls[0].detected_s + 10.0 - 1.0);
+  EXPECT_LE(s.no_progress_max_s, 60.0);
+  EXPECT_TRUE(s.no_progress_max_vehicle == 0 || s.no_progress_max_vehicle == 1);
+  EXPECT_GE(s.no_progress_max_at_s, 59.0);
 }
 
 TEST(StallDetector, ADetourAroundAWallIsProgress) {
@@ -64,6 +70,7 @@ duration: 100
 )");
   sim->run_until(100.0);
   EXPECT_TRUE(sim->world().stalls.empty());
+  EXPECT_LT(sim->summary().no_progress_max_s, 10.0);  // some seconds of turning and waiting for a mission at most
 }
 
 TEST(StallDetector, GroupsStalledNeighboursIntoOneEventAndALoneVehicleIntoAnother) {
@@ -93,6 +100,11 @@ duration: 10
   EXPECT_EQ(w.stalls[0].open, 3);
   EXPECT_EQ(w.stalls[1].vehicles, (std::vector<int>{3}));
   EXPECT_EQ(w.stalls[0].detected_s, 6.0);
+  // The longest wait so far: every vehicle's clock reads 6 s less its last progress; the first such vehicle wins.
+  const double since0 = w.vehicles[0].last_progress;
+  EXPECT_DOUBLE_EQ(w.no_progress_max_s, 6.0 - since0);
+  EXPECT_EQ(w.no_progress_max_vehicle, 0);
+  EXPECT_EQ(w.no_progress_max_at_s, 6.0);
   // Vehicle 1 gets closer to its target: it leaves the event, which stays open while the others are stalled.
   w.states[1].x += 1.0;
   w.time = 7.0;
@@ -108,6 +120,42 @@ duration: 10
   EXPECT_EQ(w.vehicles[1].stall_event, 0);
   EXPECT_EQ(w.stalls[0].open, 3);
   EXPECT_EQ(w.stalls[0].vehicles.size(), 3u);  // listed once
+  // Vehicle 1 progressed at 7 s; the others have waited since the start: the longest wait grows with them.
+  EXPECT_DOUBLE_EQ(w.no_progress_max_s, 12.5 - since0);
+  EXPECT_EQ(w.no_progress_max_at_s, 12.5);
+}
+
+TEST(StallDetector, TheLongestWaitIsKeptAfterItEnds) {
+  // A vehicle that waited 8 s and then moved on: the run's longest wait stays 8 s while a shorter one runs.
+  auto sim = test::sim_from_yaml(R"(
+grid: {size: 20}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [4, 4], targets: [[4, 10]]}
+    - {start: [15, 15], targets: [[1, 15]]}
+duration: 10
+)");
+  sim->step();
+  WorldState w = sim->world();
+  const double since = w.vehicles[0].last_progress;
+  w.time = since + 8.0;
+  update_stalls(sim->model(), w);
+  EXPECT_DOUBLE_EQ(w.no_progress_max_s, 8.0);
+  w.states[0].y += 1.0;  // vehicle 0 gets closer; vehicle 1 does too, so no clock runs past 8 s
+  w.states[1].x += 1.0;  // (the torus way round: 15 -> 1 is 6 cells east)
+  w.time = since + 9.0;
+  update_stalls(sim->model(), w);
+  w.time = since + 12.0;  // 3 s since both progressed
+  update_stalls(sim->model(), w);
+  EXPECT_DOUBLE_EQ(w.no_progress_max_s, 8.0);
+  EXPECT_EQ(w.no_progress_max_at_s, since + 8.0);
+  // A vehicle without a target has no clock.
+  w.vehicles[1].has_target = false;
+  w.vehicles[1].last_progress = -100.0;
+  w.time = since + 13.0;
+  update_stalls(sim->model(), w);
+  EXPECT_DOUBLE_EQ(w.no_progress_max_s, 8.0);
 }
 
 }  // namespace hw

@@ -94,6 +94,19 @@ TEST(StateHash, SeesThePendingRequestsOfTheLateHub) {
   EXPECT_NE(state_hash(w, sim->dynamics()), state_hash(*sim));
 }
 
+TEST(StateHash, SeesTheLongestWait) {
+  auto sim = test::sim_from_yaml(kFleet);
+  sim->run_until(3.0);
+  const std::uint64_t h = state_hash(*sim);
+  for (int k = 0; k < 3; ++k) {
+    WorldState w = sim->world();
+    if (k == 0) w.no_progress_max_s += 1.0;
+    if (k == 1) w.no_progress_max_vehicle += 1;
+    if (k == 2) w.no_progress_max_at_s += 1.0;
+    EXPECT_NE(state_hash(w, sim->dynamics()), h) << "field " << k;
+  }
+}
+
 TEST(StateHash, SeesAPublishOffset) {
   auto sim = test::sim_from_yaml(kFleet);
   sim->run_until(3.0);

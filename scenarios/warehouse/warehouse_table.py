@@ -2,8 +2,8 @@
 """Markdown table of a finished (or partial) warehouse sweep (kiva_unit_time_sweep / kiva_dynamics_sweep): per
 planner and fleet size, n runs, mean ± 95 % CI (t-based, docs/../shared statistics conventions) of throughput and
 throughput_window (missions/s), open stalls at the end (mean, max), the longest wait of a vehicle without getting
-closer to its target (no_progress_max_s: mean, max; runs before it existed show –), the fewest missions of any
-vehicle (mean), mean plan() time (µs) and the I1-I3 violation total.
+closer to its target (no_progress_max_s: mean, max; runs before it existed show –), the longest time of a vehicle
+on one mission (mission_time_max_s: mean, max; –  likewise), the fewest missions of any vehicle (mean), mean plan() time (µs) and the I1-I3 violation total.
   python3 scenarios/warehouse/warehouse_table.py assets/results/warehouse/unit_time/results.csv"""
 import csv, json, os, sys
 from collections import defaultdict
@@ -46,9 +46,9 @@ for r in rows:
         order.append(key[0])
     cells[key].append(r)
 print("| run | vehicles | n | throughput (missions/s) | throughput_window (missions/s) | open stalls at end: mean (max) "
-      "| oldest open stall at end (s, max) | longest wait without progress (s): mean (max) | fewest missions of a vehicle (mean) | plan() mean (µs CPU) "
+      "| oldest open stall at end (s, max) | longest wait without progress (s): mean (max) | longest mission (s): mean (max) | fewest missions of a vehicle (mean) | plan() mean (µs CPU) "
       "| I1-I3 violations | contacts |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for p in order:
     for v in sorted(k[1] for k in cells if k[0] == p):
         rs = cells[(p, v)]
@@ -61,6 +61,8 @@ for p in order:
         age = f"{max(ages):.0f}" if ages else "–"
         waits = [float(r["no_progress_max_s"]) for r in rs if r.get("no_progress_max_s") not in (None, "")]
         wait = f"{sum(waits) / len(waits):.0f} ({max(waits):.0f})" if waits else "–"
+        longest = [float(r["mission_time_max_s"]) for r in rs if r.get("mission_time_max_s") not in (None, "")]
+        mission = f"{sum(longest) / len(longest):.0f} ({max(longest):.0f})" if longest else "–"
         print(f"| {p} | {v} | {len(rs)} | {fmt_ci(f('throughput'))} | {fmt_ci(f('throughput_window'))} | "
-              f"{sum(so) / len(so):.1f} ({max(so):.0f}) | {age} | {wait} | {sum(f('missions_by_vehicle.min')) / len(rs):.1f} | "
+              f"{sum(so) / len(so):.1f} ({max(so):.0f}) | {age} | {wait} | {mission} | {sum(f('missions_by_vehicle.min')) / len(rs):.1f} | "
               f"{sum(f('plan_time_mean_us')) / len(rs):.0f} | {viol} | {contacts} |")

@@ -56,6 +56,9 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   j["no_progress_max_s"] = s.no_progress_max_s;
   j["no_progress_max_vehicle"] = s.no_progress_max_vehicle;
   j["no_progress_max_at_s"] = s.no_progress_max_at_s;
+  j["mission_time_max_s"] = s.mission_time_max_s;
+  j["mission_time_max_vehicle"] = s.mission_time_max_vehicle;
+  j["mission_time_max_at_s"] = s.mission_time_max_at_s;
   j["safety"] = {{"reservation_overlaps", s.safety.reservation_overlaps},
                  {"footprint_outside", s.safety.footprint_outside},
                  {"cannot_stop", s.safety.cannot_stop},

@@ -73,6 +73,8 @@ bool complete_mission_if_arrived(const SimModel& m, WorldState& w, int v) {
   if (!r.has_target || m.grid.cell_at(s.x, s.y) != r.target) return false;
   ++r.missions;
   r.last_arrival = w.time;
+  note_mission_time(w, v);  // the finished mission's time, exactly
+  r.mission_since = w.time;
   draw_target(m, w, v);
   note_progress(m, w, v);
   fail_after_mission_if_due(m, w, v);

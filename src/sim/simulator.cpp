@@ -302,6 +302,9 @@ RunSummary Simulator::summary() const {
   s.no_progress_max_s = w_.no_progress_max_s;
   s.no_progress_max_vehicle = w_.no_progress_max_vehicle;
   s.no_progress_max_at_s = w_.no_progress_max_at_s;
+  s.mission_time_max_s = w_.mission_time_max_s;
+  s.mission_time_max_vehicle = w_.mission_time_max_vehicle;
+  s.mission_time_max_at_s = w_.mission_time_max_at_s;
   return s;
 }
 

@@ -52,6 +52,9 @@ struct RunSummary {
   double no_progress_max_s = 0;  ///< longest time a working vehicle went without getting closer to its target, s
   int no_progress_max_vehicle = -1;  ///< that vehicle (-1: none)
   double no_progress_max_at_s = 0;   ///< when that wait was read (its end, or the run's end if still waiting), s
+  double mission_time_max_s = 0;  ///< longest time a working vehicle spent on one mission (finished or not), s
+  int mission_time_max_vehicle = -1;  ///< that vehicle (-1: none)
+  double mission_time_max_at_s = 0;   ///< when that time was read (the arrival, or the run's end if unfinished), s
 };
 
 /// Runs one scenario: owns the model (scenario, grid, options), the world state, the planner and the backend.

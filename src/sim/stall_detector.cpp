@@ -19,6 +19,15 @@ void note_progress(const SimModel& m, WorldState& w, int v) {
   r.last_progress = w.time;
 }
 
+void note_mission_time(WorldState& w, int v) {
+  const double t = w.time - w.vehicles[v].mission_since;
+  if (t > w.mission_time_max_s) {
+    w.mission_time_max_s = t;
+    w.mission_time_max_vehicle = v;
+    w.mission_time_max_at_s = w.time;
+  }
+}
+
 void update_stalls(const SimModel& m, WorldState& w) {
   const Grid& grid = m.grid;
   const double after = m.sc.monitor.stall_after;
@@ -32,7 +41,9 @@ void update_stalls(const SimModel& m, WorldState& w) {
     const VehicleState& s = w.states[v];
     if (!r.active || !r.has_target) {
       r.last_progress = w.time;
+      r.mission_since = w.time;
     } else {
+      note_mission_time(w, v);
       const int d = distance_to_go(grid, grid.cell_at(s.x, s.y), r.target);
       if (d < r.best_distance) {
         r.best_distance = d;

@@ -22,7 +22,11 @@ void note_progress(const SimModel& m, WorldState& w, int v);
 
 /// Updates each vehicle's progress, closes events whose members all progressed again, and groups newly stalled
 /// vehicles with their stalled neighbours (by the hub's occupant map) into new or existing events; keeps the
-/// longest wait without progress of any working vehicle so far (w.no_progress_max_s).
+/// longest wait without progress of any working vehicle so far (w.no_progress_max_s) and the longest time on one
+/// mission (w.mission_time_max_s; a vehicle not working restarts its mission clock).
 void update_stalls(const SimModel& m, WorldState& w);
+
+/// Keeps the longest time on one mission: vehicle v has worked on its current one for w.time - mission_since.
+void note_mission_time(WorldState& w, int v);
 
 }  // namespace hw

@@ -56,6 +56,7 @@ void add_runtime(StateHasher& h, const VehicleRuntime& r) {
   h.add(r.best_distance);
   h.add(r.last_progress);
   h.add(r.stall_event);
+  h.add(r.mission_since);
   h.add(r.priority_planned);
   h.add(r.yield_after);
   h.add(static_cast<std::uint64_t>(r.push_plans));
@@ -134,6 +135,9 @@ std::uint64_t state_hash(const WorldState& w, const Dynamics& dyn) {
   h.add(w.no_progress_max_s);
   h.add(w.no_progress_max_vehicle);
   h.add(w.no_progress_max_at_s);
+  h.add(w.mission_time_max_s);
+  h.add(w.mission_time_max_vehicle);
+  h.add(w.mission_time_max_at_s);
   h.add(static_cast<std::uint64_t>(w.timeline.size()));
   for (const TimelinePoint& p : w.timeline) {
     h.add(p.t);

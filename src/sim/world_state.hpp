@@ -68,6 +68,7 @@ struct alignas(64) VehicleRuntime {
   int best_distance = 0;        ///< stall detector: shortest distance to go to the target so far (route length), cells
   double last_progress = 0.0;   ///< stall detector: last time it got closer to its target (or was inactive), s
   int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1
+  double mission_since = 0.0;   ///< when its current mission began (or it last came back to work on it), s
   bool priority_planned = false; ///< stall priority: has planned with priority since it last got priority
   double yield_after = 0.0;     ///< stall priority: earliest time of its next re-plan to yield to a priority vehicle, s
   long push_plans = -1;         ///< stall priority: its plan count right after it adopted its last push (-1: none)
@@ -136,6 +137,12 @@ struct WorldState {
   double no_progress_max_s = 0.0;
   int no_progress_max_vehicle = -1;      ///< the vehicle of no_progress_max_s (-1: none yet)
   double no_progress_max_at_s = 0.0;     ///< when no_progress_max_s was read, s
+  /// Longest time a working vehicle has spent on one mission, over the run so far (a mission still running counts
+  /// up to the stall detector's last reading; a failure restarts the clock on the vehicle's return), s: unlike
+  /// no_progress_max_s it keeps running while a vehicle is sent round and round, so it shows starvation.
+  double mission_time_max_s = 0.0;
+  int mission_time_max_vehicle = -1;     ///< the vehicle of mission_time_max_s (-1: none yet)
+  double mission_time_max_at_s = 0.0;    ///< when mission_time_max_s was read (the arrival, or a reading), s
   std::vector<TimelinePoint> timeline;   ///< samples every monitor.timeline_period
   long faults_injected = 0;              ///< failures + delayed grants + lost messages + rogue vehicles injected
   std::vector<RogueState> rogue;         ///< per vehicle when `faults.rogue` is configured, else empty

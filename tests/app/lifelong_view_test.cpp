@@ -60,6 +60,18 @@ void expect_consistent(const nlohmann::json& j) {
   EXPECT_LE(at, j["sim_time_s"].get<double>());
   EXPECT_GE(j["no_progress_max_vehicle"].get<int>(), 0);
   EXPECT_LT(j["no_progress_max_vehicle"].get<int>(), n);
+  // The longest mission: a wait lies inside one mission, so it is at least the longest wait; and the vehicle with
+  // the fewest missions spent the whole run on min + 1 of them (the last unfinished, read once a second), so one
+  // took at least sim_time / (min + 1) less a second.
+  ASSERT_TRUE(j.contains("mission_time_max_s"));
+  const double mission = j["mission_time_max_s"].get<double>(), mission_at = j["mission_time_max_at_s"].get<double>();
+  const double t = j["sim_time_s"].get<double>();
+  EXPECT_GE(mission, wait);
+  EXPECT_LE(mission, mission_at);
+  EXPECT_LE(mission_at, t);
+  EXPECT_GE(mission, t / (m["min"].get<int>() + 1) - 1.0);
+  EXPECT_GE(j["mission_time_max_vehicle"].get<int>(), 0);
+  EXPECT_LT(j["mission_time_max_vehicle"].get<int>(), n);
 }
 
 }  // namespace

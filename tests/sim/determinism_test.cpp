@@ -74,18 +74,18 @@ struct Recorded {
 
 // Recorded final-state hashes of kFaultyFleet (see the file comment for re-recording).
 constexpr Recorded kFleetHashes[] = {
-    {"astar", "ideal", 0x870d8de05773fcd4ull},
-    {"astar", "box2d", 0xfcc20f5c768f22a0ull},
-    {"myopic", "ideal", 0xd88318c7a730a279ull},
-    {"myopic", "box2d", 0x8c65a8386b3b91adull},
-    {"rba", "ideal", 0x5a8b3a055b06e93cull},
-    {"rba", "box2d", 0x4832f19a3960cd69ull},
-    {"fha", "ideal", 0xd055a8f7650ab413ull},
-    {"fha", "box2d", 0x2ce2c5e15ea971bcull},
-    {"aha", "ideal", 0x29b7176afcc55d2bull},
-    {"aha", "box2d", 0xcfbd0d2e35d9ab1full},
-    {"whca", "ideal", 0xa52985eae06ca671ull},
-    {"whca", "box2d", 0x90a98235b195be1aull},
+    {"astar", "ideal", 0x365f0500761f6351ull},
+    {"astar", "box2d", 0x75cd25c7901812e8ull},
+    {"myopic", "ideal", 0xae16b6a8a45d37f2ull},
+    {"myopic", "box2d", 0xb6693c1e50046449ull},
+    {"rba", "ideal", 0xe615d1993f4b197dull},
+    {"rba", "box2d", 0x4c3cf96fb89dc4c5ull},
+    {"fha", "ideal", 0x78f2fa11a7142a5dull},
+    {"fha", "box2d", 0xc025011c9eca4671ull},
+    {"aha", "ideal", 0x2026c7e7a88160baull},
+    {"aha", "box2d", 0xd720e18b66461e7bull},
+    {"whca", "ideal", 0x1f0c69631cdc47cbull},
+    {"whca", "box2d", 0x0355118841cf4730ull},
 };
 
 struct FleetRun {
@@ -140,8 +140,10 @@ TEST(Determinism, FinalStateHashesToTheRecordedValue) {
   // priority-release clocks and the group re-plan's seed times moved into VehicleRuntime and were hashed (the run
   // did not change: before they were hashed every recorded value still held), and again when the stall detector's
   // longest wait (WorldState::no_progress_max_*) was added and hashed (the runs' JSON, the new fields and timings
-  // aside, equal the old binary's for the six planners on both backends and on the Kiva floors).
-  constexpr std::uint64_t kRecorded = 0x7df48d5247fb57bdull;
+  // aside, equal the old binary's for the six planners on both backends and on the Kiva floors), and again when the
+  // mission clock (VehicleRuntime::mission_since, WorldState::mission_time_max_*) was added and hashed (the same
+  // check: the runs' JSON equal the old binary's apart from the new fields and timings).
+  constexpr std::uint64_t kRecorded = 0xdc4a9e766c2bf692ull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: %s\n", hex(h).c_str());
   EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
@@ -171,8 +173,8 @@ constexpr double kKivaSeconds = 20.0;
 // the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2, and when
 // the stall fields moved into VehicleRuntime were hashed.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0xdb43a2c2bffa061aull},
-    {"aha", "box2d", 0x14bbde75596f3d35ull},
+    {"aha", "ideal", 0x1fed8fa9d7e23736ull},
+    {"aha", "box2d", 0x62626a6ab27bf53dull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "src/sim/missions.hpp"
 #include "src/sim/stall_detector.hpp"
 #include "tests/sim/sim_test_util.hpp"
 
@@ -156,6 +157,54 @@ duration: 10
   w.time = since + 13.0;
   update_stalls(sim->model(), w);
   EXPECT_DOUBLE_EQ(w.no_progress_max_s, 8.0);
+}
+
+TEST(StallDetector, TheMissionClockRunsWhileTheVehicleCrawls) {
+  // A vehicle that gets closer now and then has short waits, but its mission time keeps growing until it
+  // arrives; the arrival records the finished mission exactly, and the next mission's clock starts there.
+  auto sim = test::sim_from_yaml(R"(
+grid: {size: 20}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [4, 4], targets: [[4, 10], [4, 4]]}
+    - {start: [15, 15], targets: [[1, 15]]}
+duration: 10
+)");
+  sim->step();
+  WorldState w = sim->world();
+  EXPECT_EQ(w.vehicles[0].mission_since, 0.0);
+  w.vehicles[1].has_target = false;  // vehicle 1 stays out of the figures
+  // Vehicle 0 crawls: one cell closer every 8 s (readings every 4 s), so each reading finds it 4 s or 0 s past its last progress.
+  const double ys[] = {4, 5, 5, 6, 6, 7, 7, 8, 8, 9};
+  for (int k = 0; k < 10; ++k) {
+    w.states[0].y = ys[k] + 0.5;
+    w.time = 4.0 * (k + 1);
+    update_stalls(sim->model(), w);
+  }
+  EXPECT_DOUBLE_EQ(w.no_progress_max_s, 4.0);    // read when the next cell is not reached yet
+  EXPECT_DOUBLE_EQ(w.mission_time_max_s, 40.0);  // but has been on its mission since 0 s
+  EXPECT_EQ(w.mission_time_max_vehicle, 0);
+  EXPECT_EQ(w.mission_time_max_at_s, 40.0);
+  // It arrives at 41.25 s: the finished mission counts exactly; the next one starts then.
+  w.states[0].y = 10.5;
+  w.time = 41.25;
+  ASSERT_TRUE(complete_mission_if_arrived(sim->model(), w, 0));
+  EXPECT_DOUBLE_EQ(w.mission_time_max_s, 41.25);
+  EXPECT_EQ(w.mission_time_max_at_s, 41.25);
+  EXPECT_EQ(w.vehicles[0].mission_since, 41.25);
+  w.time = 50.0;
+  update_stalls(sim->model(), w);
+  EXPECT_DOUBLE_EQ(w.mission_time_max_s, 41.25);  // 8.75 s into the next mission: the maximum stays
+  // A vehicle that is not working (failed) restarts its clock: its mission is timed from its return.
+  w.vehicles[0].active = false;
+  w.time = 100.0;
+  update_stalls(sim->model(), w);
+  EXPECT_EQ(w.vehicles[0].mission_since, 100.0);
+  w.vehicles[0].active = true;
+  w.time = 120.0;
+  update_stalls(sim->model(), w);
+  EXPECT_DOUBLE_EQ(w.mission_time_max_s, 41.25);  // 20 s since its return
 }
 
 }  // namespace hw

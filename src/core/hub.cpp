@@ -9,6 +9,7 @@ Hub::Hub(const Grid& grid, int vehicles)
     : grid_(&grid),
       owner_(grid.cells(), -1),
       reserved_(vehicles),
+      list_version_(vehicles, 0),
       trajectories_(vehicles),
       index_(grid, vehicles),
       occupant_(grid.cells(), -1),
@@ -28,6 +29,7 @@ int Hub::request(int v, std::span<const int> path) {
     reserved_[v].push_back(c);
     ++held;
     ++version_;
+    ++list_version_[v];
   }
   return held;
 }
@@ -40,6 +42,7 @@ void Hub::release_except(int v, std::span<const int> keep) {
     ++version_;
     return true;
   });
+  if (it != mine.end()) ++list_version_[v];
   mine.erase(it, mine.end());
 }
 

@@ -35,6 +35,9 @@ class Hub {
   void release_except(int v, std::span<const int> keep);
   /// Counter that changes whenever any reservation is granted or released (for caches of reservation state).
   std::uint64_t version() const { return version_; }
+  /// Counter that changes whenever a cell is granted to or released by v (for caches of one vehicle's list: the
+  /// safety monitor re-reads only the lists whose counter moved).
+  std::uint64_t list_version(int v) const { return list_version_[v]; }
 
   /// Publishes v's trajectory (replacing the previous one) and updates the space-time index.
   void publish(int v, Trajectory tr);
@@ -68,6 +71,7 @@ class Hub {
   const Grid* grid_;
   std::vector<int> owner_;
   std::vector<std::vector<int>> reserved_;
+  std::vector<std::uint64_t> list_version_;
   std::vector<Trajectory> trajectories_;
   SpaceTimeIndex index_;
   std::vector<int> occupant_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "src/core/bang_bang.hpp"
 #include "src/sim/worker_pool.hpp"
@@ -31,12 +32,21 @@ SafetyMonitor::SafetyMonitor(const Grid& grid, const Footprint& fp, const Limits
 
 std::string SafetyMonitor::check(const Hub& hub, const std::vector<VehicleState>& states, double time,
                                  SafetyCounts& counts) {
-  return check_impl([&hub](int v) { return hub.reserved(v); }, hub.version(), states, time, counts);
+  return check_impl([&hub](int v) { return hub.reserved(v); }, [&hub](int v) { return hub.list_version(v); },
+                    hub.version(), states, time, counts);
 }
 
 std::string SafetyMonitor::check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
                                        const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
-  return check_impl([&lists](int v) { return std::span<const int>(lists[v]); }, version, states, time, counts);
+  return check_impl([&lists](int v) { return std::span<const int>(lists[v]); }, nullptr, version, states, time,
+                    counts);
+}
+
+std::string SafetyMonitor::check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
+                                       const std::vector<std::uint64_t>& list_versions,
+                                       const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
+  return check_impl([&lists](int v) { return std::span<const int>(lists[v]); },
+                    [&list_versions](int v) { return list_versions[v]; }, version, states, time, counts);
 }
 
 bool SafetyMonitor::owned(int v, int i, int j) const {
@@ -152,11 +162,12 @@ bool SafetyMonitor::box_inside(const Reserved& reserved, int v, double x, double
 
 template <class Reserved>
 long SafetyMonitor::check_range(const Reserved& reserved, const std::vector<VehicleState>& states, bool rebuilt,
-                                int begin, int end, std::vector<int>& scratch) {
+                                int begin, int end, std::vector<int>& scratch, long& bad) {
   long walks = 0;
+  bad = 0;
   for (int v = begin; v < end; ++v) {
     const VehicleState& s = states[v];
-    const bool list_changed = rebuilt && list_step_[v] == step_;
+    const bool list_changed = rebuilt && list_step_[v] == changes_;
     Run& run = runs_[v];
     if (list_changed || !fast_) run = Run{};
     // A vehicle at rest at the same pose, with an unchanged list, gives the same answer as last step.
@@ -195,13 +206,72 @@ long SafetyMonitor::check_range(const Reserved& reserved, const std::vector<Vehi
       if (stop != 0.0) min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, ok & 2));
     }
     last_ok_[v] = ok;
+    bad += ok != 3;
   }
   return walks;
 }
 
-template <class Reserved>
-std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t version,
-                                      const std::vector<VehicleState>& states, double time, SafetyCounts& counts) {
+template <class Reserved, class ListVersion>
+void SafetyMonitor::rebuild_map(const Reserved& reserved, [[maybe_unused]] const ListVersion& list_version, int n,
+                                double time) {
+  ++step_;
+  overlaps_ = 0;
+  overlap_text_.clear();
+  for (int v = 0; v < n; ++v) {
+    const auto mine = reserved(v);
+    if (!std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) {
+      lists_[v].assign(mine.begin(), mine.end());
+      list_step_[v] = changes_;
+    }
+    if constexpr (!std::is_null_pointer_v<ListVersion>) list_version_[v] = list_version(v);
+    for (int c : mine) {
+      if (seen_step_[c] == step_ && seen_[c] != v) {
+        ++overlaps_;
+        if (overlap_text_.empty()) {
+          std::ostringstream os;
+          os << "I1 violated at t=" << time << " s: cell " << cells_text(*grid_, {c}) << " reserved by vehicles "
+             << seen_[c] << " and " << v;
+          overlap_text_ = os.str();
+        }
+      }
+      seen_step_[c] = step_;
+      seen_[c] = v;
+    }
+  }
+  map_exact_ = !std::is_null_pointer_v<ListVersion> && overlaps_ == 0;
+}
+
+template <class Reserved, class ListVersion>
+bool SafetyMonitor::update_map(const Reserved& reserved, const ListVersion& list_version, int n) {
+  // The map is exact: every cell of lists_[v] maps to v. Take out the old cells of every changed list first (a
+  // cell handed from one vehicle to another in this round is then no conflict), then put in the new ones.
+  changed_.clear();
+  for (int v = 0; v < n; ++v) {
+    if (list_version(v) == list_version_[v]) continue;
+    changed_.push_back(v);
+    for (int c : lists_[v])
+      if (seen_step_[c] == step_ && seen_[c] == v) seen_step_[c] = -1;
+  }
+  for (int v : changed_) {
+    const auto mine = reserved(v);
+    for (int c : mine) {
+      if (seen_step_[c] == step_ && seen_[c] != v) return false;  // I1: the rebuild counts and describes it
+      seen_step_[c] = step_;
+      seen_[c] = v;
+    }
+    list_version_[v] = list_version(v);
+    if (!std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) {
+      lists_[v].assign(mine.begin(), mine.end());
+      list_step_[v] = changes_;
+    }
+  }
+  return true;
+}
+
+template <class Reserved, class ListVersion>
+std::string SafetyMonitor::check_impl(const Reserved& reserved, [[maybe_unused]] const ListVersion& list_version,
+                                      std::uint64_t version, const std::vector<VehicleState>& states, double time,
+                                      SafetyCounts& counts) {
   std::string first;
   auto note = [&](const std::string& s) {
     if (first.empty()) first = s;
@@ -212,55 +282,44 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, std::uint64_t ve
     last_ok_.assign(states.size(), 0);
     lists_.assign(states.size(), {});
     list_step_.assign(states.size(), -1);
+    list_version_.assign(states.size(), 0);
     runs_.assign(states.size(), Run{});
     hub_version_ = ~0ull;
+    map_exact_ = false;
   }
-  // I1: reserved sets disjoint. The lists change only when the hub's version does: rebuild the cell -> vehicle
-  // map then, note which vehicles' lists changed, and count the conflicts found at every step they persist.
+  // I1: reserved sets disjoint. The lists change only when the hub's version does: update the cell -> vehicle
+  // map then, note which vehicles' lists changed, and count the conflicts found at every step they persist. With
+  // per-vehicle list versions (the hub's) and an exact map, only the lists whose version moved are read; the full
+  // rebuild runs otherwise (the first check, lists without versions, while a conflict persists, a new conflict).
   const bool rebuilt = version != hub_version_;
   if (rebuilt) {
     hub_version_ = version;
-    ++step_;
-    overlaps_ = 0;
-    overlap_text_.clear();
-    for (int v = 0; v < n; ++v) {
-      const auto mine = reserved(v);
-      if (!std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) {
-        lists_[v].assign(mine.begin(), mine.end());
-        list_step_[v] = step_;
-      }
-      for (int c : mine) {
-        if (seen_step_[c] == step_ && seen_[c] != v) {
-          ++overlaps_;
-          if (overlap_text_.empty()) {
-            std::ostringstream os;
-            os << "I1 violated at t=" << time << " s: cell " << cells_text(*grid_, {c}) << " reserved by vehicles "
-               << seen_[c] << " and " << v;
-            overlap_text_ = os.str();
-          }
-        }
-        seen_step_[c] = step_;
-        seen_[c] = v;
-      }
-    }
+    ++changes_;
+    bool updated = false;
+    if constexpr (!std::is_null_pointer_v<ListVersion>) updated = map_exact_ && update_map(reserved, list_version, n);
+    if (!updated) rebuild_map(reserved, list_version, n, time);
   }
   counts.reservation_overlaps += overlaps_;
   if (overlaps_ > 0) note(overlap_text_);
   // I2 and I3 per vehicle (in vehicle ranges on the pool's threads), then counted and described in vehicle order.
+  long bad = 0;  // vehicles that broke I2 or I3 (the at-rest memo skips only vehicles that passed)
   if (pool_ != nullptr && pool_->parts() > 1 && !margin_on_) {
     scratch_.resize(static_cast<std::size_t>(pool_->parts()));
     part_walks_.assign(static_cast<std::size_t>(pool_->parts()), 0);
+    part_bad_.assign(static_cast<std::size_t>(pool_->parts()), 0);
     pool_->run(
         n,
         [&](int begin, int end, int part) {
-          part_walks_[part] = check_range(reserved, states, rebuilt, begin, end, scratch_[part]);
+          part_walks_[part] = check_range(reserved, states, rebuilt, begin, end, scratch_[part], part_bad_[part]);
         },
         min_per_thread_);
     for (long w : part_walks_) walks_ += w;
+    for (long b : part_bad_) bad += b;
   } else {
-    walks_ += check_range(reserved, states, rebuilt, 0, n, cells_);
+    walks_ += check_range(reserved, states, rebuilt, 0, n, cells_, bad);
   }
-  for (int v = 0; v < n; ++v) {
+  // Counted and described in vehicle order; skipped when every vehicle passed (most steps).
+  for (int v = 0; v < n && bad > 0; ++v) {
     if (last_ok_[v] == 3) continue;
     const VehicleState& s = states[v];
     if (!(last_ok_[v] & 1)) {

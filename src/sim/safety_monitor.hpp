@@ -43,12 +43,21 @@ class SafetyMonitor {
   /// A monitor for `vehicles` vehicles on `grid`.
   SafetyMonitor(const Grid& grid, const Footprint& fp, const Limits& lim, int vehicles);
   /// Checks the invariants now; adds to `counts`; returns a description of the first violation ("" if none).
+  /// One monitor checks one hub (it keeps the hub's version and list versions between checks).
   std::string check(const Hub& hub, const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
   /// Test seam: the same check against reservation lists given directly (one list of dense cells per vehicle),
   /// so that a test can hand it states the hub's design prevents (two vehicles holding one cell, I1).
   /// `version` must change whenever any list changes, as the hub's version() does.
   std::string check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
                           const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
+  /// Test seam: the same with a version per list (`list_versions[v]` changes whenever lists[v] does, as the hub's
+  /// list_version() does), which lets the monitor update its cell map from the changed lists only, as check() does.
+  std::string check_lists(const std::vector<std::vector<int>>& lists, std::uint64_t version,
+                          const std::vector<std::uint64_t>& list_versions, const std::vector<VehicleState>& states,
+                          double time, SafetyCounts& counts);
+  /// Full rebuilds of the cell map so far (test seam: with per-vehicle list versions, only the first check, and the
+  /// checks while an I1 conflict is there, rebuild it; the others update it from the changed lists).
+  long map_rebuilds() const { return step_; }
   /// True when vehicle v broke I2 or I3 at the last check (for drawing it; false before the first check).
   bool violating(int v) const { return v < static_cast<int>(last_ok_.size()) && last_ok_[v] != 3; }
   /// Test seam: false makes every vehicle take the exact path (cell walk) at every step: no reserved runs, no
@@ -97,12 +106,22 @@ class SafetyMonitor {
 
   template <class Reserved>
   double margin(const Reserved& reserved, int v, double x, double y, double theta, bool inside) const;
-  template <class Reserved>
-  std::string check_impl(const Reserved& reserved, std::uint64_t version, const std::vector<VehicleState>& states,
-                         double time, SafetyCounts& counts);
+  /// `list_version(v)` changes whenever v's list does (Hub::list_version), or is nullptr: no per-vehicle versions.
+  template <class Reserved, class ListVersion>
+  std::string check_impl(const Reserved& reserved, const ListVersion& list_version, std::uint64_t version,
+                         const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
+  /// The cell -> vehicle map from every list (the exact rebuild); notes the I1 conflicts.
+  template <class Reserved, class ListVersion>
+  void rebuild_map(const Reserved& reserved, const ListVersion& list_version, int n, double time);
+  /// The map updated for the lists whose version moved, when the map was exact (no conflict) before: their old
+  /// cells taken out, then their new cells put in. False when a new cell is named by another list (an I1
+  /// conflict): the map is then half updated and must be rebuilt.
+  template <class Reserved, class ListVersion>
+  bool update_map(const Reserved& reserved, const ListVersion& list_version, int n);
+  /// Checks vehicles [begin, end); returns the cell walks; `bad`: vehicles that broke I2 or I3.
   template <class Reserved>
   long check_range(const Reserved& reserved, const std::vector<VehicleState>& states, bool rebuilt, int begin,
-                   int end, std::vector<int>& scratch);
+                   int end, std::vector<int>& scratch, long& bad);
   template <class Reserved>
   bool box_inside(const Reserved& reserved, int v, double x, double y, double theta, std::vector<int>& scratch) const;
   bool owned(int v, int i, int j) const;
@@ -116,17 +135,22 @@ class SafetyMonitor {
   int min_per_thread_ = 256;
   std::vector<int> seen_;        // per cell: the vehicle whose list names it (as of the last rebuild)
   std::vector<long> seen_step_;  // per cell: rebuild in which seen_ was written
-  long step_ = 0;                // rebuilds of the map (reservations change only when the hub's version does)
+  long step_ = 0;                // full rebuilds of the map (a cell is in the map iff seen_step_[c] == step_)
+  long changes_ = 0;             // checks at which the hub's version had changed (list_step_ counts in these)
   std::uint64_t hub_version_ = ~0ull;
+  bool map_exact_ = false;       // the map is exactly the lists' cells, no conflict, and list_version_ is current
+  std::vector<std::uint64_t> list_version_;  // per vehicle: its list's version as of the map
+  std::vector<int> changed_;     // scratch: vehicles whose list version moved
   long overlaps_ = 0;            // I1 conflicts found at the last rebuild
   std::string overlap_text_;     // description of the first of them
   std::vector<std::vector<int>> lists_;  // per vehicle: its list as of the last rebuild
-  std::vector<long> list_step_;          // per vehicle: rebuild at which its list last changed
+  std::vector<long> list_step_;          // per vehicle: value of changes_ when its list last changed
   std::vector<Run> runs_;                // per vehicle: its reserved run (valid while its list is unchanged)
   std::vector<VehicleState> last_;     // poses at the last check
   std::vector<std::uint8_t> last_ok_;  // I2 and I3 held at the last check (bit 0: I2, bit 1: I3)
   std::vector<std::vector<int>> scratch_;  // per vehicle range: cells of the exact path
   std::vector<long> part_walks_;           // per vehicle range: cell walks of this check
+  std::vector<long> part_bad_;             // per vehicle range: vehicles that broke I2 or I3 in this check
   long walks_ = 0;
   std::vector<int> cells_;
   double min_margin_ = kMarginCap;  // see min_margin()

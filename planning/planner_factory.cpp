@@ -37,6 +37,8 @@ std::vector<ParamSpec> with_stall_specs(std::vector<ParamSpec> specs) {
        "stall priority: at most this many vehicles hold priority at once (the oldest)"},
       {"priority_release", 0.0, 0.0, 1e6,
        "stall priority: a vehicle that got closer to its target within this long (not yet its best) gets none, s (0: off)"},
+      {"priority_mission_after", 0.0, 0.0, 1e6,
+       "stall priority: a vehicle on its current mission this long also gets priority until it arrives, s (0: off)"},
       {"group_replan", 0.0, 0.0, 1.0,
        "joint windowed re-plan of the vehicles around a vehicle stuck 20 s (unit time only): on (1/true) or off (0/false)"},
   });
@@ -158,6 +160,7 @@ std::unique_ptr<Planner> make_planner(const Scenario& sc, PlannerOptions& option
   if (stall_priority) {
     options.priority_max = static_cast<int>(get("priority_max"));
     options.priority_release = get("priority_release");
+    options.priority_mission_after = get("priority_mission_after");
     options.group_replan = get("group_replan") != 0.0;
   }
   if (name == "myopic") return std::make_unique<MyopicPlanner>(get("delta"));

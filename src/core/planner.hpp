@@ -49,6 +49,8 @@ struct PlannerOptions {
   /// Stall priority: a vehicle that has got closer to its target within this long (though not closer than its best)
   /// neither gets nor keeps priority: it is driving freely, s (0: off).
   double priority_release = 0.0;
+  /// Stall priority: a vehicle on its current mission this long also gets priority (until it arrives), s (0: off).
+  double priority_mission_after = 0.0;
   bool group_replan = false;       ///< joint windowed re-plan of the vehicles around a long-stuck vehicle on/off
 };
 

@@ -34,11 +34,17 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
   rank_.assign(n, -1);
   order_.clear();
   const double release = m.opt.priority_release;
+  const double mission_after = m.opt.priority_mission_after;
   if (after > 0.0) {
     std::vector<std::pair<double, int>> old;
     for (int v = 0; v < n; ++v) {
       VehicleRuntime& r = w.vehicles[v];
-      if (!(r.active && r.has_target && w.time - r.last_progress >= after)) {
+      // Eligible priority_after past its last progress, or priority_mission_after into its mission; ordered by when
+      // it became eligible (the last progress, or the mission's start moved by the difference of the two).
+      const bool on_mission = mission_after > 0.0 && w.time - r.mission_since >= mission_after;
+      const double since =
+          on_mission ? std::min(r.last_progress, r.mission_since + (mission_after - after)) : r.last_progress;
+      if (!(r.active && r.has_target && (w.time - r.last_progress >= after || on_mission))) {
         if (release > 0.0) r.driving_back = false;
         continue;
       }
@@ -56,7 +62,7 @@ void StallPriority::update(const SimModel& m, WorldState& w, double after) {
         r.driving_back = w.time - r.release_since < release;
         if (r.driving_back) continue;  // driving back toward its target: not stuck, no priority
       }
-      old.push_back({r.last_progress, v});
+      old.push_back({since, v});
     }
     std::sort(old.begin(), old.end());  // oldest first, then by index: deterministic
     for (const auto& [since, v] : old) {

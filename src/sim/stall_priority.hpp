@@ -54,7 +54,9 @@ class StallPriority {
   /// target), oldest first, then by index, at most m.opt.priority_max (`planner.NAME.priority_max`); clears
   /// priority_planned of those that lost it. With m.opt.priority_release > 0 (`planner.NAME.priority_release`) a
   /// vehicle that has got closer to its target within the last priority_release s (though not closer than its best:
-  /// one sent round and driving back) is passed over, so the slot goes to a vehicle that stands.
+  /// one sent round and driving back) is passed over, so the slot goes to a vehicle that stands. With
+  /// m.opt.priority_mission_after > 0 a vehicle on its current mission that long is eligible too (until it arrives),
+  /// ranked by when it became eligible: mission_since + priority_mission_after - after, or its last progress.
   void update(const SimModel& m, WorldState& w, double after);
   /// True if vehicle v has got closer to its target within the last m.opt.priority_release s, counted from its
   /// distance to go when it went `after` s without progress (the run's own best is not reached yet); updated by

@@ -298,4 +298,36 @@ TEST(StallPriority, ReleaseAVehicleDrivingBackGetsNoPriorityUntilItStandsAgain) 
   EXPECT_EQ(std::vector<int>(q.order().begin(), q.order().end()), (std::vector<int>{0, 1}));
 }
 
+TEST(StallPriority, AVehicleLongOnItsMissionGetsPriorityThoughItProgresses) {
+  // planner.NAME.priority_mission_after: a vehicle on its mission that long is eligible too, ranked by when it
+  // became eligible (its mission's start moved by priority_mission_after - priority_after, or its last progress).
+  std::string yaml = kCorridor;
+  yaml.replace(yaml.find("planner: {name: aha}"), 20, "planner: {name: aha, aha: {priority_mission_after: 150}}");
+  Fixture f(yaml.c_str());
+  make_planner(f.sc, f.opt);  // reads the scenario's planner keys into f.opt
+  ASSERT_EQ(f.opt.priority_mission_after, 150.0);
+  f.opt.priority_max = 2;
+  f.w.time = 300.0;
+  f.w.vehicles[0].last_progress = 295.0;  // got closer 5 s ago, but on its mission for 200 s: eligible since 240 s
+  f.w.vehicles[0].mission_since = 100.0;
+  f.w.vehicles[1].last_progress = 250.0;  // 50 s without progress: eligible since 260 s (ranked by 250)
+  f.w.vehicles[1].mission_since = 250.0;
+  f.w.vehicles[2].last_progress = 299.0;  // 100 s on its mission, 1 s since progress: not eligible
+  f.w.vehicles[2].mission_since = 200.0;
+  StallPriority p;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
+  // 150 s on its mission: eligible from 290 s, after vehicle 1's 250; two slots, then three.
+  f.w.vehicles[2].mission_since = 150.0;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1}));
+  f.opt.priority_max = 3;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{0, 1, 2}));
+  // Off (0): only the vehicle without progress.
+  f.opt.priority_mission_after = 0.0;
+  p.update(f.m, f.w, 10.0);
+  EXPECT_EQ(std::vector<int>(p.order().begin(), p.order().end()), (std::vector<int>{1}));
+}
+
 }  // namespace hw

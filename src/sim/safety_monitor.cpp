@@ -164,7 +164,7 @@ template <class Reserved>
 long SafetyMonitor::check_range(const Reserved& reserved, const std::vector<VehicleState>& states, bool rebuilt,
                                 int begin, int end, std::vector<int>& scratch, long& bad) {
   long walks = 0;
-  bad = 0;
+  long failed = 0;  // a local count: `bad` could alias the byte stores below and be reloaded every vehicle
   for (int v = begin; v < end; ++v) {
     const VehicleState& s = states[v];
     const bool list_changed = rebuilt && list_step_[v] == changes_;
@@ -206,8 +206,9 @@ long SafetyMonitor::check_range(const Reserved& reserved, const std::vector<Vehi
       if (stop != 0.0) min_margin_ = std::min(min_margin_, margin(reserved, v, sx, sy, s.theta, ok & 2));
     }
     last_ok_[v] = ok;
-    bad += ok != 3;
+    if (ok != 3) ++failed;
   }
+  bad = failed;
   return walks;
 }
 

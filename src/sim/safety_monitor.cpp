@@ -220,10 +220,7 @@ void SafetyMonitor::rebuild_map(const Reserved& reserved, [[maybe_unused]] const
   overlap_text_.clear();
   for (int v = 0; v < n; ++v) {
     const auto mine = reserved(v);
-    if (!std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) {
-      lists_[v].assign(mine.begin(), mine.end());
-      list_step_[v] = changes_;
-    }
+    store_list(v, mine);
     if constexpr (!std::is_null_pointer_v<ListVersion>) list_version_[v] = list_version(v);
     for (int c : mine) {
       if (seen_step_[c] == step_ && seen_[c] != v) {
@@ -261,12 +258,16 @@ bool SafetyMonitor::update_map(const Reserved& reserved, const ListVersion& list
       seen_[c] = v;
     }
     list_version_[v] = list_version(v);
-    if (!std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) {
-      lists_[v].assign(mine.begin(), mine.end());
-      list_step_[v] = changes_;
-    }
+    store_list(v, mine);
   }
   return true;
+}
+
+template <class List>
+void SafetyMonitor::store_list(int v, const List& mine) {
+  if (std::equal(mine.begin(), mine.end(), lists_[v].begin(), lists_[v].end())) return;
+  lists_[v].assign(mine.begin(), mine.end());
+  list_step_[v] = changes_;
 }
 
 template <class Reserved, class ListVersion>

@@ -118,6 +118,9 @@ class SafetyMonitor {
   /// conflict): the map is then half updated and must be rebuilt.
   template <class Reserved, class ListVersion>
   bool update_map(const Reserved& reserved, const ListVersion& list_version, int n);
+  /// Keeps a copy of v's list `mine` (cell indices) and, if it differs from the copy kept, notes the change.
+  template <class List>
+  void store_list(int v, const List& mine);
   /// Checks vehicles [begin, end); returns the cell walks; `bad`: vehicles that broke I2 or I3.
   template <class Reserved>
   long check_range(const Reserved& reserved, const std::vector<VehicleState>& states, bool rebuilt, int begin,

@@ -19,13 +19,20 @@ void note_progress(const SimModel& m, WorldState& w, int v) {
   r.last_progress = w.time;
 }
 
-void note_mission_time(WorldState& w, int v) {
-  const double t = w.time - w.vehicles[v].mission_since;
-  if (t > w.mission_time_max_s) {
-    w.mission_time_max_s = t;
-    w.mission_time_max_vehicle = v;
-    w.mission_time_max_at_s = w.time;
+namespace {
+// Keeps the longest reading of a clock over the run: its length (s), whose it was and when it was read (s).
+void keep_longest(double t, int v, double now, double& max_s, int& max_vehicle, double& max_at_s) {
+  if (t > max_s) {
+    max_s = t;
+    max_vehicle = v;
+    max_at_s = now;
   }
+}
+}  // namespace
+
+void note_mission_time(WorldState& w, int v) {
+  keep_longest(w.time - w.vehicles[v].mission_since, v, w.time, w.mission_time_max_s, w.mission_time_max_vehicle,
+               w.mission_time_max_at_s);
 }
 
 void update_stalls(const SimModel& m, WorldState& w) {
@@ -49,11 +56,8 @@ void update_stalls(const SimModel& m, WorldState& w) {
         r.best_distance = d;
         r.last_progress = w.time;
       }
-      if (w.time - r.last_progress > w.no_progress_max_s) {
-        w.no_progress_max_s = w.time - r.last_progress;
-        w.no_progress_max_vehicle = v;
-        w.no_progress_max_at_s = w.time;
-      }
+      keep_longest(w.time - r.last_progress, v, w.time, w.no_progress_max_s, w.no_progress_max_vehicle,
+                   w.no_progress_max_at_s);
     }
     if (r.stall_event >= 0 && !stalled(v)) {
       StallEvent& e = w.stalls[r.stall_event];

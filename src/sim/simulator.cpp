@@ -58,7 +58,13 @@ void Simulator::hub_round() {
   update_faults(model_, w_);
   // Planning phase: congestion levels, fresh estimates of held-up vehicles, then the vehicles that plan.
   if (opt_.congestion) congestion_.update(model_, w_, occupant_cells_);
-  for (int v = 0; v < sc_.vehicle_count; ++v) refresh_estimate(model_, w_, v);
+  // wants_plan in the same pass (the vehicle's runtime line is loaded once): neither refresh_estimate nor the stall
+  // priority's update nor end_at_next_stop below changes what it reads (mode, active, target, clocks, speed).
+  wants_.resize(sc_.vehicle_count);
+  for (int v = 0; v < sc_.vehicle_count; ++v) {
+    refresh_estimate(model_, w_, v);
+    wants_[v] = wants_plan(model_, w_, v) ? 1 : 0;
+  }
   // Stall priority: the priority vehicles plan first (highest first), when they want to or have not planned with
   // priority yet; one that cannot plan now stops at its next stop and plans there.
   const bool prio = opt_.priority_after > 0.0;
@@ -66,7 +72,7 @@ void Simulator::hub_round() {
   planning_.clear();
   if (prio) {
     for (int v : priority_.order()) {
-      if (wants_plan(model_, w_, v) || (!w_.vehicles[v].priority_planned && can_plan_now(w_, v))) {
+      if (wants_[v] != 0 || (!w_.vehicles[v].priority_planned && can_plan_now(w_, v))) {
         planning_.push_back(v);
       } else if (!w_.vehicles[v].priority_planned) {
         end_at_next_stop(w_, v);
@@ -74,7 +80,7 @@ void Simulator::hub_round() {
     }
   }
   for (int v = 0; v < sc_.vehicle_count; ++v)
-    if ((!prio || priority_.rank(v) < 0) && wants_plan(model_, w_, v)) planning_.push_back(v);
+    if ((!prio || priority_.rank(v) < 0) && wants_[v] != 0) planning_.push_back(v);
   // Iterative planning (paper Sec. 6): vehicles planning in the same round first plan and publish with the
   // conflict costs scaled down, then again with the costs raised a step each round; the last round is binding.
   const int rounds = planning_.size() >= 2 ? opt_.iterative_rounds : 1;

@@ -126,6 +126,7 @@ class Simulator {
   std::vector<VehicleState> before_;    // scratch: states before the dynamics step
   std::vector<int> occupant_cells_;     // scratch: cell (dense) of each vehicle's centre this round
   std::vector<int> planning_;           // scratch: vehicles that plan in this hub round
+  std::vector<std::uint8_t> wants_;     // scratch: wants_plan of each vehicle this hub round (1: wants to plan)
   StallPriority priority_;              // stall priority of this hub round
   StallGroupReplan group_replan_;       // joint re-plans of stall groups (planner.NAME.group_replan)
   std::vector<Yielder> yielders_;           // scratch: vehicles that must yield to a priority vehicle

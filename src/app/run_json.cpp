@@ -53,6 +53,7 @@ nlohmann::json run_json(const Simulator& sim, double wall_time_s) {
   }
   j["timeline"] = timeline;
   j["stalls_open"] = s.stalls_open;
+  j["stalls_open_standing"] = s.stalls_open_standing;
   j["no_progress_max_s"] = s.no_progress_max_s;
   j["no_progress_max_vehicle"] = s.no_progress_max_vehicle;
   j["no_progress_max_at_s"] = s.no_progress_max_at_s;

@@ -305,6 +305,7 @@ RunSummary Simulator::summary() const {
   s.faults_injected = w_.faults_injected;
   s.stall_events = static_cast<long>(w_.stalls.size());
   for (const StallEvent& e : w_.stalls) s.stalls_open += e.cleared_s < 0 ? 1 : 0;
+  s.stalls_open_standing = standing_stalls_open(model_, w_);
   s.no_progress_max_s = w_.no_progress_max_s;
   s.no_progress_max_vehicle = w_.no_progress_max_vehicle;
   s.no_progress_max_at_s = w_.no_progress_max_at_s;

@@ -49,6 +49,7 @@ struct RunSummary {
   long faults_injected = 0;      ///< failures, delayed grants and lost messages injected
   long stall_events = 0;         ///< stall events detected
   long stalls_open = 0;          ///< stall events not cleared at the end
+  long stalls_open_standing = 0; ///< of those, the events whose vehicles are within one cell of where they last got closer
   double no_progress_max_s = 0;  ///< longest time a working vehicle went without getting closer to its target, s
   int no_progress_max_vehicle = -1;  ///< that vehicle (-1: none)
   double no_progress_max_at_s = 0;   ///< when that wait was read (its end, or the run's end if still waiting), s

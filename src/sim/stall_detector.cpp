@@ -15,8 +15,10 @@ int distance_to_go(const Grid& grid, Cell from, Cell target) {
 void note_progress(const SimModel& m, WorldState& w, int v) {
   VehicleRuntime& r = w.vehicles[v];
   const VehicleState& s = w.states[v];
-  r.best_distance = r.has_target ? distance_to_go(m.grid, m.grid.cell_at(s.x, s.y), r.target) : 0;
+  const Cell c = m.grid.cell_at(s.x, s.y);
+  r.best_distance = r.has_target ? distance_to_go(m.grid, c, r.target) : 0;
   r.last_progress = w.time;
+  r.progress_cell = m.grid.index(c);
 }
 
 namespace {
@@ -46,15 +48,18 @@ void update_stalls(const SimModel& m, WorldState& w) {
   for (int v = 0; v < n; ++v) {
     VehicleRuntime& r = w.vehicles[v];
     const VehicleState& s = w.states[v];
+    const Cell c = grid.cell_at(s.x, s.y);
     if (!r.active || !r.has_target) {
       r.last_progress = w.time;
+      r.progress_cell = grid.index(c);
       r.mission_since = w.time;
     } else {
       note_mission_time(w, v);
-      const int d = distance_to_go(grid, grid.cell_at(s.x, s.y), r.target);
+      const int d = distance_to_go(grid, c, r.target);
       if (d < r.best_distance) {
         r.best_distance = d;
         r.last_progress = w.time;
+        r.progress_cell = grid.index(c);  // where it got closer
       }
       keep_longest(w.time - r.last_progress, v, w.time, w.no_progress_max_s, w.no_progress_max_vehicle,
                    w.no_progress_max_at_s);
@@ -102,6 +107,20 @@ void update_stalls(const SimModel& m, WorldState& w) {
       w.vehicles[u].stall_event = event;
     }
   }
+}
+
+long standing_stalls_open(const SimModel& m, const WorldState& w) {
+  const Grid& grid = m.grid;
+  std::vector<char> moving(w.stalls.size(), 0);
+  for (std::size_t v = 0; v < w.vehicles.size(); ++v) {
+    const VehicleRuntime& r = w.vehicles[v];
+    if (r.stall_event < 0 || r.progress_cell < 0) continue;
+    const Cell here = grid.cell_at(w.states[v].x, w.states[v].y);
+    if (grid.manhattan(here, grid.cell(r.progress_cell)) > 1) moving[static_cast<std::size_t>(r.stall_event)] = 1;
+  }
+  long n = 0;
+  for (std::size_t e = 0; e < w.stalls.size(); ++e) n += w.stalls[e].cleared_s < 0 && !moving[e] ? 1 : 0;
+  return n;
 }
 
 }  // namespace hw

@@ -26,6 +26,10 @@ void note_progress(const SimModel& m, WorldState& w, int v);
 /// mission (w.mission_time_max_s; a vehicle not working restarts its mission clock).
 void update_stalls(const SimModel& m, WorldState& w);
 
+/// Open stall events in which every vehicle still in the event is within one cell (Manhattan) of the cell where it
+/// last got closer to its target: vehicles standing or shuffling in place, not driving a detour.
+long standing_stalls_open(const SimModel& m, const WorldState& w);
+
 /// Keeps the longest time on one mission: vehicle v has worked on its current one for w.time - mission_since.
 void note_mission_time(WorldState& w, int v);
 

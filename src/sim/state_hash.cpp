@@ -57,6 +57,7 @@ void add_runtime(StateHasher& h, const VehicleRuntime& r) {
   h.add(r.last_progress);
   h.add(r.stall_event);
   h.add(r.mission_since);
+  h.add(r.progress_cell);
   h.add(r.priority_planned);
   h.add(r.yield_after);
   h.add(static_cast<std::uint64_t>(r.push_plans));

@@ -69,6 +69,7 @@ struct alignas(64) VehicleRuntime {
   double last_progress = 0.0;   ///< stall detector: last time it got closer to its target (or was inactive), s
   int stall_event = -1;         ///< stall detector: index of the open stall event it belongs to, or -1
   double mission_since = 0.0;   ///< when its current mission began (or it last came back to work on it), s
+  int progress_cell = -1;       ///< stall detector: index of its cell when last_progress was set (-1: not yet)
   bool priority_planned = false; ///< stall priority: has planned with priority since it last got priority
   double yield_after = 0.0;     ///< stall priority: earliest time of its next re-plan to yield to a priority vehicle, s
   long push_plans = -1;         ///< stall priority: its plan count right after it adopted its last push (-1: none)

@@ -63,6 +63,9 @@ void expect_consistent(const nlohmann::json& j) {
   // The longest mission: a wait lies inside one mission, so it is at least the longest wait; and the vehicle with
   // the fewest missions spent the whole run on min + 1 of them (the last unfinished, read once a second), so one
   // took at least sim_time / (min + 1) less a second.
+  ASSERT_TRUE(j.contains("stalls_open_standing"));
+  EXPECT_GE(j["stalls_open_standing"].get<long>(), 0);
+  EXPECT_LE(j["stalls_open_standing"].get<long>(), j["stalls_open"].get<long>());
   ASSERT_TRUE(j.contains("mission_time_max_s"));
   const double mission = j["mission_time_max_s"].get<double>(), mission_at = j["mission_time_max_at_s"].get<double>();
   const double t = j["sim_time_s"].get<double>();

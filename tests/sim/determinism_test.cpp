@@ -74,18 +74,18 @@ struct Recorded {
 
 // Recorded final-state hashes of kFaultyFleet (see the file comment for re-recording).
 constexpr Recorded kFleetHashes[] = {
-    {"astar", "ideal", 0x365f0500761f6351ull},
-    {"astar", "box2d", 0x75cd25c7901812e8ull},
-    {"myopic", "ideal", 0xae16b6a8a45d37f2ull},
-    {"myopic", "box2d", 0xb6693c1e50046449ull},
-    {"rba", "ideal", 0xe615d1993f4b197dull},
-    {"rba", "box2d", 0x4c3cf96fb89dc4c5ull},
-    {"fha", "ideal", 0x78f2fa11a7142a5dull},
-    {"fha", "box2d", 0xc025011c9eca4671ull},
-    {"aha", "ideal", 0x2026c7e7a88160baull},
-    {"aha", "box2d", 0xd720e18b66461e7bull},
-    {"whca", "ideal", 0x1f0c69631cdc47cbull},
-    {"whca", "box2d", 0x0355118841cf4730ull},
+    {"astar", "ideal", 0x5a7527d0291aeaa6ull},
+    {"astar", "box2d", 0xdbbe9d9dc2112986ull},
+    {"myopic", "ideal", 0xed99f72ece86e223ull},
+    {"myopic", "box2d", 0x3ad03c319769440dull},
+    {"rba", "ideal", 0x798bfa57092a6b49ull},
+    {"rba", "box2d", 0x32d48d503a3b09efull},
+    {"fha", "ideal", 0xfdb5c2bcc5fdc6e2ull},
+    {"fha", "box2d", 0x5ff88aef57586743ull},
+    {"aha", "ideal", 0xfa1dbee8536e0e03ull},
+    {"aha", "box2d", 0xadb268e7df84276dull},
+    {"whca", "ideal", 0x273fc13c362f68a1ull},
+    {"whca", "box2d", 0xd883e6679d468bf1ull},
 };
 
 struct FleetRun {
@@ -143,7 +143,7 @@ TEST(Determinism, FinalStateHashesToTheRecordedValue) {
   // aside, equal the old binary's for the six planners on both backends and on the Kiva floors), and again when the
   // mission clock (VehicleRuntime::mission_since, WorldState::mission_time_max_*) was added and hashed (the same
   // check: the runs' JSON equal the old binary's apart from the new fields and timings).
-  constexpr std::uint64_t kRecorded = 0xdc4a9e766c2bf692ull;
+  constexpr std::uint64_t kRecorded = 0x6bfdd8b04bf03755ull;
   const std::uint64_t h = final_hash();
   std::printf("final state hash: %s\n", hex(h).c_str());
   EXPECT_EQ(h, kRecorded) << "the final state changed. If the change of behaviour (or of what state_hash covers) is "
@@ -173,8 +173,8 @@ constexpr double kKivaSeconds = 20.0;
 // the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2, and when
 // the stall fields moved into VehicleRuntime were hashed.
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0x1fed8fa9d7e23736ull},
-    {"aha", "box2d", 0x62626a6ab27bf53dull},
+    {"aha", "ideal", 0xcb0ed5368e925248ull},
+    {"aha", "box2d", 0x813bf9637dcc5588ull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

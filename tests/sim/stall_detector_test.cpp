@@ -31,6 +31,7 @@ duration: 60
   EXPECT_EQ(v, (std::vector<int>{0, 1}));
   EXPECT_LT(stalls[0].cleared_s, 0.0);  // still stuck at the end
   EXPECT_EQ(sim->summary().stalls_open, 1);
+  EXPECT_EQ(sim->summary().stalls_open_standing, 1);  // a lock: both stand where they last got closer
   // The longest wait is the lock's: from before its report (stalled 10 s at detected_s) to the run's end.
   const RunSummary s = sim->summary();
   EXPECT_GE(s.no_progress_max_s, 60.0 - stalls[0].detected_s + 10.0 - 1.0);
@@ -205,6 +206,45 @@ duration: 10
   w.time = 120.0;
   update_stalls(sim->model(), w);
   EXPECT_DOUBLE_EQ(w.mission_time_max_s, 41.25);  // 20 s since its return
+}
+
+TEST(StallDetector, AStallIsStandingOnlyWhileItsVehiclesStayWhereTheyLastGotCloser) {
+  // Vehicle 0 gets two cells closer, then stands; vehicle 1 drives three cells away from its target. After
+  // 12 s without progress both are stalled (two events, far apart), but only vehicle 0's event is standing.
+  auto sim = test::sim_from_yaml(R"(
+grid: {size: 20}
+dynamics: ideal
+vehicles:
+  list:
+    - {start: [4, 4], targets: [[4, 12]]}
+    - {start: [15, 15], targets: [[1, 15]]}
+monitor: {stall_after: 10}
+duration: 10
+)");
+  sim->step();
+  WorldState w = sim->world();
+  const double t0 = w.time;
+  w.states[0].y = 6.5;  // two cells closer: progress, at [4, 6]
+  w.time = t0 + 1.0;
+  update_stalls(sim->model(), w);
+  for (int k = 2; k <= 13; ++k) {
+    w.states[1].x = std::max(15.5 - k, 12.5);  // three cells west, away from [1, 15] (6 cells east round the torus)
+    w.time = t0 + k;
+    update_stalls(sim->model(), w);
+  }
+  ASSERT_GE(w.vehicles[0].stall_event, 0);
+  ASSERT_GE(w.vehicles[1].stall_event, 0);
+  ASSERT_NE(w.vehicles[0].stall_event, w.vehicles[1].stall_event);
+  EXPECT_EQ(standing_stalls_open(sim->model(), w), 1);
+  // Shuffling to a neighbouring cell that is no closer still counts as standing; two cells away does not.
+  w.states[0].x = 5.5;
+  EXPECT_EQ(standing_stalls_open(sim->model(), w), 1);
+  w.states[0].x = 6.5;
+  EXPECT_EQ(standing_stalls_open(sim->model(), w), 0);
+  // A cleared event is not open, standing or not.
+  w.states[0].x = 4.5;
+  w.stalls[w.vehicles[0].stall_event].cleared_s = w.time;
+  EXPECT_EQ(standing_stalls_open(sim->model(), w), 0);
 }
 
 }  // namespace hw

@@ -111,12 +111,13 @@ TEST(StateHash, SeesTheMissionClock) {
   auto sim = test::sim_from_yaml(kFleet);
   sim->run_until(3.0);
   const std::uint64_t h = state_hash(*sim);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 5; ++k) {
     WorldState w = sim->world();
     if (k == 0) w.mission_time_max_s += 1.0;
     if (k == 1) w.mission_time_max_vehicle += 1;
     if (k == 2) w.mission_time_max_at_s += 1.0;
     if (k == 3) w.vehicles[2].mission_since += 1.0;
+    if (k == 4) w.vehicles[2].progress_cell += 1;  // the stall detector's cell of its last progress
     EXPECT_NE(state_hash(w, sim->dynamics()), h) << "field " << k;
   }
 }

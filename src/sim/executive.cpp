@@ -190,12 +190,17 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
 }
 
 void advance_executors(const SimModel& m, WorldState& w, std::span<const VehicleState> before) {
+  advance_executors(m, w, before, 0, m.sc.vehicle_count);
+}
+
+void advance_executors(const SimModel& m, WorldState& w, std::span<const VehicleState> before, int begin, int end) {
   const double tol = m.arrive_tol;
   const double rest = m.rest_tol;
-  for (int v = 0; v < m.sc.vehicle_count; ++v) {
+  for (int v = begin; v < end; ++v) {
     VehicleRuntime& r = w.vehicles[v];
     const VehicleState& s = w.states[v];
-    const double moved = std::abs(m.grid.delta(before[v].x, s.x)) + std::abs(m.grid.delta(before[v].y, s.y));
+    const VehicleState& b = before[v - begin];
+    const double moved = std::abs(m.grid.delta(b.x, s.x)) + std::abs(m.grid.delta(b.y, s.y));
     r.odometer += moved;
     if (!r.active) continue;  // a failed vehicle's executive is frozen: it only comes to rest
     r.active_time += m.sc.dt;

@@ -49,5 +49,10 @@ void run_controllers(const SimModel& m, const WorldState& w, std::vector<MotionG
 /// Executors, after the dynamics step: odometry, then the segments that ended (chained), starting the next ones;
 /// `before` holds the states before the step.
 void advance_executors(const SimModel& m, WorldState& w, std::span<const VehicleState> before);
+/// The executors of vehicles [begin, end) only, in vehicle order; `before[v - begin]` is vehicle v's state before
+/// the step. The executors of consecutive ranges in order do exactly what one call over all vehicles does: each
+/// writes only its own vehicle's runtime, and what else it touches (the mission and fault streams, the longest
+/// mission, the fault count, the hub's silent-since times) is read by no controller, dynamics step or safety check.
+void advance_executors(const SimModel& m, WorldState& w, std::span<const VehicleState> before, int begin, int end);
 
 }  // namespace hw

@@ -271,21 +271,16 @@ void SafetyMonitor::store_list(int v, const List& mine) {
 }
 
 template <class Reserved, class ListVersion>
-std::string SafetyMonitor::check_impl(const Reserved& reserved, [[maybe_unused]] const ListVersion& list_version,
-                                      std::uint64_t version, const std::vector<VehicleState>& states, double time,
-                                      SafetyCounts& counts) {
-  std::string first;
-  auto note = [&](const std::string& s) {
-    if (first.empty()) first = s;
-  };
-  const int n = static_cast<int>(states.size());
-  if (last_.size() != states.size()) {
-    last_.assign(states.size(), VehicleState{-1e300, -1e300, 0, 0, 0});
-    last_ok_.assign(states.size(), 0);
-    lists_.assign(states.size(), {});
-    list_step_.assign(states.size(), -1);
-    list_version_.assign(states.size(), 0);
-    runs_.assign(states.size(), Run{});
+void SafetyMonitor::begin_impl(const Reserved& reserved, [[maybe_unused]] const ListVersion& list_version,
+                               std::uint64_t version, int n, double time) {
+  const auto size = static_cast<std::size_t>(n);
+  if (last_.size() != size) {
+    last_.assign(size, VehicleState{-1e300, -1e300, 0, 0, 0});
+    last_ok_.assign(size, 0);
+    lists_.assign(size, {});
+    list_step_.assign(size, -1);
+    list_version_.assign(size, 0);
+    runs_.assign(size, Run{});
     hub_version_ = ~0ull;
     map_exact_ = false;
   }
@@ -293,35 +288,29 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, [[maybe_unused]]
   // map then, note which vehicles' lists changed, and count the conflicts found at every step they persist. With
   // per-vehicle list versions (the hub's) and an exact map, only the lists whose version moved are read; the full
   // rebuild runs otherwise (the first check, lists without versions, while a conflict persists, a new conflict).
-  const bool rebuilt = version != hub_version_;
-  if (rebuilt) {
+  rebuilt_ = version != hub_version_;
+  bad_ = 0;
+  if (rebuilt_) {
     hub_version_ = version;
     ++changes_;
     bool updated = false;
     if constexpr (!std::is_null_pointer_v<ListVersion>) updated = map_exact_ && update_map(reserved, list_version, n);
     if (!updated) rebuild_map(reserved, list_version, n, time);
   }
+}
+
+template <class Reserved>
+std::string SafetyMonitor::end_impl(const Reserved& reserved, const std::vector<VehicleState>& states, double time,
+                                    SafetyCounts& counts) {
+  std::string first;
+  auto note = [&](const std::string& s) {
+    if (first.empty()) first = s;
+  };
+  const int n = static_cast<int>(states.size());
   counts.reservation_overlaps += overlaps_;
   if (overlaps_ > 0) note(overlap_text_);
-  // I2 and I3 per vehicle (in vehicle ranges on the pool's threads), then counted and described in vehicle order.
-  long bad = 0;  // vehicles that broke I2 or I3 (the at-rest memo skips only vehicles that passed)
-  if (pool_ != nullptr && pool_->parts() > 1 && !margin_on_) {
-    scratch_.resize(static_cast<std::size_t>(pool_->parts()));
-    part_walks_.assign(static_cast<std::size_t>(pool_->parts()), 0);
-    part_bad_.assign(static_cast<std::size_t>(pool_->parts()), 0);
-    pool_->run(
-        n,
-        [&](int begin, int end, int part) {
-          part_walks_[part] = check_range(reserved, states, rebuilt, begin, end, scratch_[part], part_bad_[part]);
-        },
-        min_per_thread_);
-    for (long w : part_walks_) walks_ += w;
-    for (long b : part_bad_) bad += b;
-  } else {
-    walks_ += check_range(reserved, states, rebuilt, 0, n, cells_, bad);
-  }
   // Counted and described in vehicle order; skipped when every vehicle passed (most steps).
-  for (int v = 0; v < n && bad > 0; ++v) {
+  for (int v = 0; v < n && bad_ > 0; ++v) {
     if (last_ok_[v] == 3) continue;
     const VehicleState& s = states[v];
     if (!(last_ok_[v] & 1)) {
@@ -346,6 +335,49 @@ std::string SafetyMonitor::check_impl(const Reserved& reserved, [[maybe_unused]]
     }
   }
   return first;
+}
+
+template <class Reserved, class ListVersion>
+std::string SafetyMonitor::check_impl(const Reserved& reserved, const ListVersion& list_version,
+                                      std::uint64_t version, const std::vector<VehicleState>& states, double time,
+                                      SafetyCounts& counts) {
+  const int n = static_cast<int>(states.size());
+  begin_impl(reserved, list_version, version, n, time);
+  // I2 and I3 per vehicle (in vehicle ranges on the pool's threads), then counted and described in vehicle order.
+  if (pool_ != nullptr && pool_->parts() > 1 && !margin_on_) {
+    scratch_.resize(static_cast<std::size_t>(pool_->parts()));
+    part_walks_.assign(static_cast<std::size_t>(pool_->parts()), 0);
+    part_bad_.assign(static_cast<std::size_t>(pool_->parts()), 0);
+    pool_->run(
+        n,
+        [&](int begin, int end, int part) {
+          part_walks_[part] = check_range(reserved, states, rebuilt_, begin, end, scratch_[part], part_bad_[part]);
+        },
+        min_per_thread_);
+    for (long w : part_walks_) walks_ += w;
+    for (long b : part_bad_) bad_ += b;
+  } else {
+    long bad = 0;
+    walks_ += check_range(reserved, states, rebuilt_, 0, n, cells_, bad);
+    bad_ += bad;
+  }
+  return end_impl(reserved, states, time, counts);
+}
+
+void SafetyMonitor::begin_check(const Hub& hub, int vehicles, double time) {
+  begin_impl([&hub](int v) { return hub.reserved(v); }, [&hub](int v) { return hub.list_version(v); },
+             hub.version(), vehicles, time);
+}
+
+void SafetyMonitor::check_vehicles(const Hub& hub, const std::vector<VehicleState>& states, int begin, int end) {
+  long failed = 0;
+  walks_ += check_range([&hub](int v) { return hub.reserved(v); }, states, rebuilt_, begin, end, cells_, failed);
+  bad_ += failed;
+}
+
+std::string SafetyMonitor::end_check(const Hub& hub, const std::vector<VehicleState>& states, double time,
+                                     SafetyCounts& counts) {
+  return end_impl([&hub](int v) { return hub.reserved(v); }, states, time, counts);
 }
 
 }  // namespace hw

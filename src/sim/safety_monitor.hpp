@@ -45,6 +45,15 @@ class SafetyMonitor {
   /// Checks the invariants now; adds to `counts`; returns a description of the first violation ("" if none).
   /// One monitor checks one hub (it keeps the hub's version and list versions between checks).
   std::string check(const Hub& hub, const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
+  /// check() in three parts, for a caller that checks vehicle ranges between other per-vehicle work of the step:
+  /// begin_check (I1: the cell map from the hub's lists, for `vehicles` vehicles), check_vehicles over ranges that
+  /// together cover every vehicle once, in vehicle order, then end_check (adds to `counts`, returns the first
+  /// violation's description). Together exactly what check() does; the hub's lists must not change in between.
+  void begin_check(const Hub& hub, int vehicles, double time);
+  /// I2 and I3 of vehicles [begin, end) (see begin_check).
+  void check_vehicles(const Hub& hub, const std::vector<VehicleState>& states, int begin, int end);
+  /// The end of a check begun by begin_check: counts and describes the violations in vehicle order.
+  std::string end_check(const Hub& hub, const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
   /// Test seam: the same check against reservation lists given directly (one list of dense cells per vehicle),
   /// so that a test can hand it states the hub's design prevents (two vehicles holding one cell, I1).
   /// `version` must change whenever any list changes, as the hub's version() does.
@@ -108,6 +117,12 @@ class SafetyMonitor {
   double margin(const Reserved& reserved, int v, double x, double y, double theta, bool inside) const;
   /// `list_version(v)` changes whenever v's list does (Hub::list_version), or is nullptr: no per-vehicle versions.
   template <class Reserved, class ListVersion>
+  void begin_impl(const Reserved& reserved, const ListVersion& list_version, std::uint64_t version, int n,
+                  double time);
+  template <class Reserved>
+  std::string end_impl(const Reserved& reserved, const std::vector<VehicleState>& states, double time,
+                       SafetyCounts& counts);
+  template <class Reserved, class ListVersion>
   std::string check_impl(const Reserved& reserved, const ListVersion& list_version, std::uint64_t version,
                          const std::vector<VehicleState>& states, double time, SafetyCounts& counts);
   /// The cell -> vehicle map from every list (the exact rebuild); notes the I1 conflicts.
@@ -155,6 +170,8 @@ class SafetyMonitor {
   std::vector<long> part_walks_;           // per vehicle range: cell walks of this check
   std::vector<long> part_bad_;             // per vehicle range: vehicles that broke I2 or I3 in this check
   long walks_ = 0;
+  bool rebuilt_ = false;  // this check found the hub's version changed (set by begin_impl)
+  long bad_ = 0;          // vehicles that broke I2 or I3 in this check so far
   std::vector<int> cells_;
   double min_margin_ = kMarginCap;  // see min_margin()
   bool margin_on_ = false;          // see set_margin()

@@ -219,6 +219,43 @@ void Simulator::step() {
   if (w_.step % round_steps_ == 0) hub_round();
   update_rogues(model_, w_);
   const int n = sc_.vehicle_count;
+  std::string first;
+  if (!pool_ && dyn_->steps_vehicles_independently()) {
+    // One thread, a backend that steps each vehicle on its own: the per-vehicle passes (controllers, the state
+    // before the step, the dynamics step, executors, the monitor's I2/I3) block by block of kStepBlock vehicles,
+    // each block's runtimes, states, goals and monitor data still in cache from the pass before. Exactly the
+    // separate passes: each pass reads and writes only its block's vehicles (and what no other pass reads, see
+    // advance_executors), the monitor's cell map comes from the hub's lists, which no executor changes, and its
+    // counts and descriptions are made in vehicle order after the last block.
+    w_.time = static_cast<double>(++w_.step) * sc_.dt;  // the executors and the monitor see the new clock
+    monitor_.begin_check(w_.hub, n, w_.time);
+    for (int b = 0; b < n; b += kStepBlock) {
+      const int e = std::min(n, b + kStepBlock);
+      run_controllers(model_, w_, goals_, b, e);
+      std::copy(w_.states.begin() + b, w_.states.begin() + e, block_before_.begin());
+      dyn_->step_vehicles(goals_, sc_.dt, w_.states, static_cast<std::size_t>(b), static_cast<std::size_t>(e));
+      const std::span<const VehicleState> before(block_before_.data(), static_cast<std::size_t>(e - b));
+      advance_executors(model_, w_, before, b, e);
+      monitor_.check_vehicles(w_.hub, w_.states, b, e);
+    }
+    first = monitor_.end_check(w_.hub, w_.states, w_.time, w_.safety);
+  } else {
+    step_passes();
+    first = monitor_.check(w_.hub, w_.states, w_.time, w_.safety);
+  }
+  w_.safety.vehicle_contacts = dyn_->vehicle_contacts();
+  w_.safety.obstacle_contacts = dyn_->obstacle_contacts();
+  sample_timeline();  // after every count of this step is in
+  if (strict_ && (!first.empty() || w_.safety.vehicle_contacts > 0 || w_.safety.obstacle_contacts > 0)) {
+    throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"
+                                    : first);
+  }
+}
+
+// The per-vehicle work of a step as one pass each over all vehicles (threads or a backend with one world), up to
+// the safety check: controllers, the dynamics step, the clock, executors.
+void Simulator::step_passes() {
+  const int n = sc_.vehicle_count;
   if (pool_) {
     pool_->run(n, [this](int b, int e, int) { run_controllers(model_, w_, goals_, b, e); }, kMinVehiclesPerThread);
   } else {
@@ -238,14 +275,6 @@ void Simulator::step() {
   ++w_.step;
   w_.time = static_cast<double>(w_.step) * sc_.dt;
   advance_executors(model_, w_, before_);
-  const std::string first = monitor_.check(w_.hub, w_.states, w_.time, w_.safety);
-  w_.safety.vehicle_contacts = dyn_->vehicle_contacts();
-  w_.safety.obstacle_contacts = dyn_->obstacle_contacts();
-  sample_timeline();  // after every count of this step is in
-  if (strict_ && (!first.empty() || w_.safety.vehicle_contacts > 0 || w_.safety.obstacle_contacts > 0)) {
-    throw SafetyAbort(first.empty() ? "vehicle contact in the physics backend at t=" + std::to_string(w_.time) + " s"
-                                    : first);
-  }
 }
 
 void Simulator::set_threads(int threads) {

@@ -3,6 +3,7 @@
 /// detector) -> controllers -> dynamics -> executors -> safety monitor -> metrics. The parts live in their own
 /// files (missions, faults, stall_detector, congestion, reservations, executive, safety_monitor) and all work on
 /// one WorldState.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -104,6 +105,7 @@ class Simulator {
 
  private:
   void hub_round();
+  void step_passes();
   void plan(int v, double cost_scale, bool commit);
   void yield_to_priority();
   // Joint re-plans of stall groups (planner.NAME.group_replan), at the stall detector's rounds.
@@ -124,7 +126,11 @@ class Simulator {
   long round_steps_ = 1;                // physics steps per hub round
   bool strict_ = false;
   std::vector<MotionGoal> goals_;       // controllers' output of the last step
-  std::vector<VehicleState> before_;    // scratch: states before the dynamics step
+  std::vector<VehicleState> before_;    // scratch: states before the dynamics step (step_passes)
+  /// Vehicles per block of the one-thread step (step()): a block's per-vehicle data (two runtime lines, states
+  /// before and after, goal, the monitor's run and pose, about 400 bytes a vehicle) stays in a 32 KB L1 cache.
+  static constexpr int kStepBlock = 32;
+  std::array<VehicleState, kStepBlock> block_before_{};  // scratch: a block's states before the dynamics step
   std::vector<int> occupant_cells_;     // scratch: cell (dense) of each vehicle's centre this round
   std::vector<int> planning_;           // scratch: vehicles that plan in this hub round
   std::vector<std::uint8_t> wants_;     // scratch: wants_plan of each vehicle this hub round (1: wants to plan)

@@ -81,6 +81,48 @@ void expect_same_with_two_threads(const std::string& backend, double seconds) {
   EXPECT_EQ(state_hash(*one), state_hash(*two));
 }
 
+// One thread on the ideal backend runs the step's per-vehicle work block by block (controllers, dynamics,
+// executors and the monitor's I2/I3 for 32 vehicles at a time); two threads run it as separate passes over all
+// vehicles. Both must agree at every step: the counts, which vehicles the monitor flags, the state (301 vehicles:
+// the last block has 13; vehicle 300, a rogue, is in it), and in strict mode the step and text of the abort.
+TEST(SimulatorThreads, TheBlockedStepAgreesWithThePassesAtEveryStep) {
+  auto one = test::sim_from_yaml(threads_fleet("ideal"));
+  auto two = test::sim_from_yaml(threads_fleet("ideal"));
+  two->set_threads(2);
+  long flagged = 0;
+  for (int k = 1; k <= 400; ++k) {
+    one->step();
+    two->step();
+    const SafetyCounts& a = one->world().safety;
+    const SafetyCounts& b = two->world().safety;
+    ASSERT_EQ(a.footprint_outside, b.footprint_outside) << "step " << k;
+    ASSERT_EQ(a.cannot_stop, b.cannot_stop) << "step " << k;
+    ASSERT_EQ(a.reservation_overlaps, b.reservation_overlaps) << "step " << k;
+    for (int v = 0; v < 301; ++v) {
+      ASSERT_EQ(one->monitor().violating(v), two->monitor().violating(v)) << "step " << k << " vehicle " << v;
+      flagged += one->monitor().violating(v) ? 1 : 0;
+    }
+    if (k % 20 == 0) {
+      ASSERT_EQ(state_hash(*one), state_hash(*two)) << "step " << k;
+    }
+  }
+  EXPECT_GT(flagged, 0) << "the rogues must make the monitor flag vehicles";
+  auto strict_abort = [](int threads) {
+    auto s = test::sim_from_yaml(threads_fleet("ideal"));
+    s->set_threads(threads);
+    s->set_strict(true);
+    try {
+      s->run_until(6.0);
+    } catch (const SafetyAbort& e) {
+      return std::to_string(s->world().step) + ": " + e.what();
+    }
+    return std::string("no abort");
+  };
+  const std::string first = strict_abort(1);
+  EXPECT_NE(first, "no abort");
+  EXPECT_EQ(first, strict_abort(2));
+}
+
 TEST(SimulatorThreads, TwoThreadsEndInTheSameStateAsOneOnTheIdealBackend) { expect_same_with_two_threads("ideal", 6.0); }
 
 TEST(SimulatorThreads, TwoThreadsEndInTheSameStateAsOneOnBox2d) { expect_same_with_two_threads("box2d", 3.0); }

@@ -8,7 +8,7 @@ limits: {v_max: 1, accel: inf}
 dynamics: ideal
 planner:
   name: whca
-  aha: {lane_cost: 3, lane_cost_rows: 0, priority_max: 2}   # with --planner aha: the lane prior on the cross-aisles and columns only; stall priority for 2 vehicles at a time (docs/warehouse.md)
-  whca: {window: 30, period: 0, priority_max: 16}   # stall priority for 16 vehicles at a time (docs/warehouse.md)
+  aha: {lane_cost: 3, lane_cost_rows: 0, priority_max: 2, congestion: {enabled: true, c_max: 3}}   # with --planner aha: the lane prior on the cross-aisles and columns only; stall priority for 2 vehicles at a time; congestion avoidance (paper Sec. 4.5), c_max 3 s (docs/warehouse.md)
+  whca: {window: 30, period: 0, priority_max: 16, congestion: {enabled: true, c_max: 2}}   # stall priority for 16 vehicles at a time; congestion avoidance, c_max 2 s (docs/warehouse.md)
 seed: 1
 duration: 200

@@ -140,7 +140,8 @@ namespace hw {
 // A known gridlock: kiva_33x46 in unit time, WHCA*, 50 vehicles, seed 1, stall priority off: vehicles 7, 15, 36
 // and 38 lock up in the right cross-aisle from about 109 s (reported at 139 s, still open at 300 s). With the joint
 // re-plan alone (stall priority still off) every stall reported before 200 s is cleared by 300 s, and nothing is
-// unsafe.
+// unsafe. The lock was found without congestion avoidance (on in the scenario since session 15), so the test pins it
+// off.
 TEST(StallGroupReplanKiva, AGridlockOpenWithoutItIsClearedWithIt) {
   auto open_before = [](const Simulator& sim, double t) {
     int n = 0;
@@ -152,7 +153,7 @@ TEST(StallGroupReplanKiva, AGridlockOpenWithoutItIsClearedWithIt) {
   o.vehicles = 50;
   o.duration = 300;
   o.seed = 1;
-  o.sets = {"planner.whca.priority_after=0"};
+  o.sets = {"planner.whca.priority_after=0", "planner.whca.congestion.enabled=0"};
   auto off = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));
   off->run_until(300.0);
   EXPECT_GT(open_before(*off, 200.0), 0);

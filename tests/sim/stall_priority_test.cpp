@@ -246,10 +246,12 @@ TEST(StallPriorityKiva, GridlocksOpenWithoutItAreClearedWithIt) {
     o.duration = 300;
     o.seed = seed;
     // AHA's lock was found with the lane prior on rows and columns (lane_cost 2, the Kiva scenarios' setting until
-    // they priced the columns only); with the columns-only prior this seed does not lock, so the test pins it.
+    // they priced the columns only) and without congestion avoidance (on in the unit-time scenario since session
+    // 15); with either of those this seed does not lock, so the test pins both.
     const std::vector<std::string> lanes =
-        planner == "aha" ? std::vector<std::string>{"planner.aha.lane_cost=2", "planner.aha.lane_cost_rows=-1"}
-                         : std::vector<std::string>{};
+        planner == "aha" ? std::vector<std::string>{"planner.aha.lane_cost=2", "planner.aha.lane_cost_rows=-1",
+                                                    "planner.aha.congestion.enabled=0"}
+                         : std::vector<std::string>{"planner.whca.congestion.enabled=0"};
     o.sets = lanes;
     o.sets.push_back("planner." + planner + ".priority_after=0");
     auto off = make_simulator(load_with_options(HIGHWAYS_SOURCE_DIR "/scenarios/warehouse/kiva_33x46_unit_time.yaml", o));

@@ -171,10 +171,11 @@ constexpr double kKivaSeconds = 20.0;
 
 // Recorded final-state hashes of kiva_33x46.yaml with 60 vehicles after kKivaSeconds (20 s: with the lane prior
 // the first mission ends after 10 s). Re-recorded when the Kiva scenarios set planner.aha.priority_max: 2, and when
-// the stall fields moved into VehicleRuntime were hashed.
+// the stall fields moved into VehicleRuntime were hashed, and when it turned on congestion avoidance for AHA
+// (session 15).
 constexpr Recorded kKivaHashes[] = {
-    {"aha", "ideal", 0xcb0ed5368e925248ull},
-    {"aha", "box2d", 0x813bf9637dcc5588ull},
+    {"aha", "ideal", 0x5dc0e4ec8d3e2bcdull},
+    {"aha", "box2d", 0x420859f4fbb9cc5bull},
 };
 
 class DeterminismWarehouse : public testing::TestWithParam<Recorded> {};

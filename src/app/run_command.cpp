@@ -103,11 +103,11 @@ int do_run(const RunArgs& a) {
     }
     std::fprintf(stderr,
                  "highways: warning: %ld stall event(s) in all, %ld still open at the end (JSON 'stalls'), %ld of them "
-                 "standing where they last got closer; the longest "
-                 "wait without progress: %.0f s, vehicle %d, until t=%.0f s; the longest mission: %.0f s, vehicle %d, "
-                 "until t=%.0f s\n",
-                 s.stall_events, s.stalls_open, s.stalls_open_standing, s.no_progress_max_s, s.no_progress_max_vehicle, s.no_progress_max_at_s,
-                 s.mission_time_max_s, s.mission_time_max_vehicle, s.mission_time_max_at_s);
+                 "standing where they last got closer; the longest wait without progress: %.0f s, vehicle %d, until "
+                 "t=%.0f s; the longest mission: %.0f s, vehicle %d, until t=%.0f s\n",
+                 s.stall_events, s.stalls_open, s.stalls_open_standing, s.no_progress_max_s,
+                 s.no_progress_max_vehicle, s.no_progress_max_at_s, s.mission_time_max_s, s.mission_time_max_vehicle,
+                 s.mission_time_max_at_s);
   }
   if (!json_path.empty()) write_file_atomic(json_path, j.dump(2) + "\n");
   if (log) write_file_atomic(a.missions, log->csv());

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Markdown table of a finished (or partial) warehouse sweep (kiva_unit_time_sweep / kiva_dynamics_sweep): per
 planner and fleet size, n runs, mean ± 95 % CI (t-based, docs/../shared statistics conventions) of throughput and
-throughput_window (missions/s), open stalls at the end (mean, max), those of them standing where they last got closer
+throughput_window (missions/s), open stalls at the end (mean, max), the mean number of open stalls over the last
+half of the run (stalls_open_window: mean ± 95 % CI; runs before it existed show –), those of them standing where they last got closer
 (stalls_open_standing: mean, max; runs before it existed show –), the longest wait of a vehicle without getting
 closer to its target (no_progress_max_s: mean, max; runs before it existed show –), the longest time of a vehicle
 on one mission (mission_time_max_s: mean, max; –  likewise), the fewest missions of any vehicle (mean), mean plan() time (µs) and the I1-I3 violation total.
@@ -47,9 +48,9 @@ for r in rows:
         order.append(key[0])
     cells[key].append(r)
 print("| run | vehicles | n | throughput (missions/s) | throughput_window (missions/s) | open stalls at end: mean (max) "
-      "| of them standing: mean (max) | oldest open stall at end (s, max) | longest wait without progress (s): mean (max) | longest mission (s): mean (max) | fewest missions of a vehicle (mean) | plan() mean (µs CPU) "
+      "| open stalls, mean over the last half | of them standing: mean (max) | oldest open stall at end (s, max) | longest wait without progress (s): mean (max) | longest mission (s): mean (max) | fewest missions of a vehicle (mean) | plan() mean (µs CPU) "
       "| I1-I3 violations | contacts |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for p in order:
     for v in sorted(k[1] for k in cells if k[0] == p):
         rs = cells[(p, v)]
@@ -58,6 +59,11 @@ for p in order:
                    ("safety.reservation_overlaps", "safety.footprint_outside", "safety.cannot_stop"))
         contacts = sum(int(float(r.get(c) or 0)) for r in rs for c in ("safety.vehicle_contacts", "safety.obstacle_contacts"))
         so = f("stalls_open")
+        ow = [float(r["stalls_open_window"]) for r in rs if r.get("stalls_open_window") not in (None, "")]
+        if len(ow) > 1:
+            open_window = f"{ci(ow)[0]:.1f} ± {ci(ow)[1]:.1f}"
+        else:
+            open_window = f"{ow[0]:.1f}" if ow else "–"
         st = [float(r["stalls_open_standing"]) for r in rs if r.get("stalls_open_standing") not in (None, "")]
         standing = f"{sum(st) / len(st):.1f} ({max(st):.0f})" if st else "–"
         ages = [a for a in (oldest_open(r) for r in rs) if a is not None]
@@ -67,5 +73,5 @@ for p in order:
         longest = [float(r["mission_time_max_s"]) for r in rs if r.get("mission_time_max_s") not in (None, "")]
         mission = f"{sum(longest) / len(longest):.0f} ({max(longest):.0f})" if longest else "–"
         print(f"| {p} | {v} | {len(rs)} | {fmt_ci(f('throughput'))} | {fmt_ci(f('throughput_window'))} | "
-              f"{sum(so) / len(so):.1f} ({max(so):.0f}) | {standing} | {age} | {wait} | {mission} | {sum(f('missions_by_vehicle.min')) / len(rs):.1f} | "
+              f"{sum(so) / len(so):.1f} ({max(so):.0f}) | {open_window} | {standing} | {age} | {wait} | {mission} | {sum(f('missions_by_vehicle.min')) / len(rs):.1f} | "
               f"{sum(f('plan_time_mean_us')) / len(rs):.0f} | {viol} | {contacts} |")

@@ -1,5 +1,8 @@
 // The lifelong-MAPF view of a run (src/app/lifelong_view.*): throughput_window over the last half of the run and
-// missions_by_vehicle {min, median, max}, in `run --json` and in every sweep run JSON.
+// missions_by_vehicle {min, median, max}, and stalls_open_window (the mean number of open stall events over the
+// last half), in `run --json` and in every sweep run JSON.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -23,6 +26,22 @@ TEST(CountSpread, OddEvenAndEmpty) {
   EXPECT_EQ(none.max, 0);
 }
 
+TEST(MeanOpenStalls, TimeInsideTheWindowOverItsLength) {
+  auto ev = [](double in, double out) {
+    StallEvent e;
+    e.detected_s = in;
+    e.cleared_s = out;
+    return e;
+  };
+  // Window [10, 20]: [0, 5] lies before it (0 s), [8, 14] overlaps its start (4 s), [12, open] runs to its end
+  // (8 s), [15, 17] lies inside (2 s), [25, open] after it (0 s): 14 s over 10 s.
+  const std::vector<StallEvent> events = {ev(0, 5), ev(8, 14), ev(12, -1), ev(15, 17), ev(25, -1)};
+  EXPECT_DOUBLE_EQ(mean_open_stalls(events, 10.0, 20.0), 1.4);
+  EXPECT_DOUBLE_EQ(mean_open_stalls(events, 0.0, 30.0), (5.0 + 6.0 + 18.0 + 2.0 + 5.0) / 30.0);
+  EXPECT_DOUBLE_EQ(mean_open_stalls(events, 10.0, 10.0), 0.0);  // an empty window
+  EXPECT_DOUBLE_EQ(mean_open_stalls({}, 0.0, 30.0), 0.0);
+}
+
 namespace {
 
 // 30 s with timeline samples every 5 s: the sample at 15 s is the half-time mark.
@@ -34,6 +53,8 @@ const char* kRun =
 void expect_consistent(const nlohmann::json& j) {
   ASSERT_TRUE(j.contains("throughput_window"));
   ASSERT_TRUE(j.contains("missions_by_vehicle"));
+  ASSERT_TRUE(j.contains("stalls_open_window"));
+  EXPECT_GE(j["stalls_open_window"].get<double>(), 0.0);
   const nlohmann::json& tl = j["timeline"];
   long at_half = -1, at_end = -1;
   for (const auto& p : tl) {
@@ -87,6 +108,32 @@ TEST(LifelongView, RunJsonWindowMatchesItsTimeline) {
   expect_consistent(nlohmann::json::parse(test::slurp(dir / "r.json")));
 }
 
+// The plain planner's head-on lock (tests/sim/stall_detector_test.cpp): one event, detected in the first half and
+// open to the end, so it is open for the whole last half; the field agrees with the run's own list of events.
+TEST(LifelongView, StallsOpenWindowIsTheMeanOverTheLastHalfOfTheEventList) {
+  const auto dir = test::temp_dir("lifelong_stalls");
+  test::write(dir / "s.yaml",
+              "grid: {size: 20}\ndynamics: ideal\nvehicles:\n  list:\n"
+              "    - {start: [2, 5], heading: H, targets: [[9, 5]]}\n"
+              "    - {start: [9, 5], heading: H, targets: [[2, 5]]}\n"
+              "planner: {name: astar, replan_after: 2}\nmonitor: {stall_after: 10}\nduration: 40\n");
+  const auto r = test::highways("run " + (dir / "s.yaml").string() + " --quiet --json " + (dir / "r.json").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::slurp(dir / "r.json"));
+  ASSERT_TRUE(j.contains("stalls_open_window"));
+  const double t = j["sim_time_s"].get<double>(), half = t / 2;
+  double open_time = 0.0;
+  for (const auto& e : j["stalls"]) {
+    const double in = e["detected_s"].get<double>();
+    const double out = e["cleared_s"].is_null() ? t : e["cleared_s"].get<double>();
+    open_time += std::max(0.0, std::min(out, t) - std::max(in, half));
+  }
+  ASSERT_EQ(j["stalls"].size(), 1u);
+  ASSERT_LT(j["stalls"][0]["detected_s"].get<double>(), half);  // so a window from 0 would give less than 1
+  EXPECT_NEAR(j["stalls_open_window"].get<double>(), open_time / (t - half), 1e-12);
+  EXPECT_NEAR(j["stalls_open_window"].get<double>(), 1.0, 1e-12);
+}
+
 TEST(LifelongView, WarmupDoesNotMoveTheHalfTimeMark) {
   const auto dir = test::temp_dir("lifelong_warm");
   test::write(dir / "s.yaml", kRun);
@@ -110,6 +157,7 @@ TEST(LifelongView, SweepRunJsonHasTheFields) {
   const std::string csv = test::slurp(dir / "out" / "results.csv");
   EXPECT_NE(csv.find("throughput_window"), std::string::npos);
   EXPECT_NE(csv.find("missions_by_vehicle.median"), std::string::npos);
+  EXPECT_NE(csv.find("stalls_open_window"), std::string::npos);
 }
 
 }  // namespace hw

@@ -9,6 +9,6 @@ dynamics: ideal
 planner:
   name: whca
   aha: {lane_cost: 3, lane_cost_rows: 0, priority_max: 2, congestion: {enabled: true, c_max: 3}}   # with --planner aha: the lane prior on the cross-aisles and columns only; stall priority for 2 vehicles at a time; congestion avoidance (paper Sec. 4.5), c_max 3 s (docs/warehouse.md)
-  whca: {window: 30, period: 0, priority_max: 16, congestion: {enabled: true, c_max: 3}}   # stall priority for 16 vehicles at a time; congestion avoidance, c_max 3 s (tuned on seeds 1-10 in session 16 among off / 1 / 2 / 3 s; docs/warehouse.md)
+  whca: {window: 30, period: 0, priority_max: 16, congestion: {enabled: true, c_max: 3}}   # stall priority for 16 vehicles at a time; congestion avoidance, c_max 3 s (tuned on seeds 1-10 in session 16 among off / 1 / 2 / 3 / 4 s; docs/warehouse.md)
 seed: 1
 duration: 200

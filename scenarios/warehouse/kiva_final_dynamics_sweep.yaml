@@ -10,5 +10,5 @@ sweep:
   seed: [11, 12, 13]
 plot:
   x: vehicles
-  y: [throughput, throughput_window, stalls_open, no_progress_max_s, mission_time_max_s, missions_by_vehicle.min, plan_time_mean_us]
+  y: [throughput, throughput_window, stalls_open, stalls_open_window, no_progress_max_s, mission_time_max_s, missions_by_vehicle.min, plan_time_mean_us]
   series: [sweep.dynamics, sweep.planner]

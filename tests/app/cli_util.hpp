@@ -59,4 +59,12 @@ inline void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
+/// The plain planner's head-on lock (tests/sim/stall_detector_test.cpp), 40 s: one stall event, detected in the
+/// first half of the run and open and standing at the end.
+inline constexpr const char* kHeadOnLock =
+    "grid: {size: 20}\ndynamics: ideal\nvehicles:\n  list:\n"
+    "    - {start: [2, 5], heading: H, targets: [[9, 5]]}\n"
+    "    - {start: [9, 5], heading: H, targets: [[2, 5]]}\n"
+    "planner: {name: astar, replan_after: 2}\nmonitor: {stall_after: 10}\nduration: 40\n";
+
 }  // namespace hw::test

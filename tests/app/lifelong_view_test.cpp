@@ -112,11 +112,7 @@ TEST(LifelongView, RunJsonWindowMatchesItsTimeline) {
 // open to the end, so it is open for the whole last half; the field agrees with the run's own list of events.
 TEST(LifelongView, StallsOpenWindowIsTheMeanOverTheLastHalfOfTheEventList) {
   const auto dir = test::temp_dir("lifelong_stalls");
-  test::write(dir / "s.yaml",
-              "grid: {size: 20}\ndynamics: ideal\nvehicles:\n  list:\n"
-              "    - {start: [2, 5], heading: H, targets: [[9, 5]]}\n"
-              "    - {start: [9, 5], heading: H, targets: [[2, 5]]}\n"
-              "planner: {name: astar, replan_after: 2}\nmonitor: {stall_after: 10}\nduration: 40\n");
+  test::write(dir / "s.yaml", test::kHeadOnLock);
   const auto r = test::highways("run " + (dir / "s.yaml").string() + " --quiet --json " + (dir / "r.json").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(test::slurp(dir / "r.json"));

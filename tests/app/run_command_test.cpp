@@ -44,11 +44,7 @@ TEST(RunCommand, WritesTheRunJson) {
 TEST(RunCommand, TheStallWarningSaysHowManyOpenStallsStand) {
   // The plain planner's head-on lock (tests/sim/stall_detector_test.cpp): one event, open and standing at the end.
   const auto dir = test::temp_dir("stall_warning");
-  test::write(dir / "s.yaml",
-              "grid: {size: 20}\ndynamics: ideal\nvehicles:\n  list:\n"
-              "    - {start: [2, 5], heading: H, targets: [[9, 5]]}\n"
-              "    - {start: [9, 5], heading: H, targets: [[2, 5]]}\n"
-              "planner: {name: astar, replan_after: 2}\nmonitor: {stall_after: 10}\nduration: 40\n");
+  test::write(dir / "s.yaml", test::kHeadOnLock);
   const auto r = test::highways("run " + (dir / "s.yaml").string() + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("1 stall event(s) in all, 1 still open at the end (JSON 'stalls'), 1 of them standing"),

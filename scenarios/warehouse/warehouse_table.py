@@ -17,9 +17,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from ci95 import ci  # noqa: E402  (mean, 95 % t half-width, n)
 
 
-def fmt_ci(xs):
+def fmt_ci(xs, digits=3):
     m, h, _ = ci(xs)
-    return f"{m:.3f} ± {h:.3f}" if h == h else f"{m:.3f}"
+    return f"{m:.{digits}f} ± {h:.{digits}f}" if h == h else f"{m:.{digits}f}"
 
 
 rows = [r for r in csv.DictReader(open(sys.argv[1])) if not r.get("error")]
@@ -60,10 +60,7 @@ for p in order:
         contacts = sum(int(float(r.get(c) or 0)) for r in rs for c in ("safety.vehicle_contacts", "safety.obstacle_contacts"))
         so = f("stalls_open")
         ow = [float(r["stalls_open_window"]) for r in rs if r.get("stalls_open_window") not in (None, "")]
-        if len(ow) > 1:
-            open_window = f"{ci(ow)[0]:.1f} ± {ci(ow)[1]:.1f}"
-        else:
-            open_window = f"{ow[0]:.1f}" if ow else "–"
+        open_window = fmt_ci(ow, 1) if ow else "–"
         st = [float(r["stalls_open_standing"]) for r in rs if r.get("stalls_open_standing") not in (None, "")]
         standing = f"{sum(st) / len(st):.1f} ({max(st):.0f})" if st else "–"
         ages = [a for a in (oldest_open(r) for r in rs) if a is not None]

@@ -27,8 +27,7 @@ double mean_open_stalls(const std::vector<StallEvent>& events, double from, doub
 
 /// Adds `throughput_window` (missions/s over [half.t, now]; 0 when that span is empty) and `missions_by_vehicle`
 /// ({min, median, max} of the missions each vehicle completed, over the whole run) and `stalls_open_window`
-/// (mean_open_stalls over [half.t, now]) to run JSON `j`. `half` is the
-/// mark taken at half the run's duration.
+/// (mean_open_stalls over [half.t, now]) to run JSON `j`. `half` is the mark taken at half the run's duration.
 void add_lifelong_view(nlohmann::json& j, const Simulator& sim, const RunMark& half);
 
 }  // namespace hw
